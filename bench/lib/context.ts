@@ -1,0 +1,54 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { REPO_ROOT, startBrowserServer, startViteServer } from '../../test/browser/harness/server';
+
+export interface BenchContext {
+  /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport. */
+  openPage(width?: number, height?: number): Promise<BenchPage>;
+  /** Writes bench/results/<file> (markdown, PNG …) and returns its path. */
+  writeResult(file: string, content: string | Uint8Array): string;
+  resultsDir: string;
+  close(): Promise<void>;
+}
+export interface BenchPage {
+  page: Page;
+  call<T>(name: string, args?: unknown): Promise<T>;
+  close(): Promise<void>;
+}
+
+export async function openBenchContext(): Promise<BenchContext> {
+  const { server, url } = await startViteServer();
+  const browserServer = await startBrowserServer();
+  const browser: Browser = await chromium.connect(browserServer.wsEndpoint());
+  const resultsDir = join(REPO_ROOT, 'bench', 'results');
+  mkdirSync(resultsDir, { recursive: true });
+  return {
+    resultsDir,
+    async openPage(width = 1024, height = 1024) {
+      const page = await browser.newPage({ viewport: { width, height } });
+      const errors: string[] = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      await page.goto(`${url}/bench/page/index.html`);
+      await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: 60_000 }).catch(() => {
+        throw new Error(`bench page did not start: ${errors.join('; ')}`);
+      });
+      return {
+        page,
+        call: <T>(name: string, args?: unknown) =>
+          page.evaluate(([n, a]) => (window as unknown as { sl: { scenes: Record<string, (x: unknown) => unknown> } }).sl.scenes[n as string](a), [name, args] as const) as Promise<T>,
+        close: () => page.close(),
+      };
+    },
+    writeResult(file, content) {
+      const path = join(resultsDir, file);
+      writeFileSync(path, content);
+      return path;
+    },
+    async close() {
+      await browser.close();
+      await browserServer.close();
+      await server.close();
+    },
+  };
+}

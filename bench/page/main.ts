@@ -1,0 +1,3 @@
+import { registerScenes } from '../../test/browser/page/registerScenes';
+
+registerScenes(import.meta.glob('./scenes/*.ts', { eager: true }));

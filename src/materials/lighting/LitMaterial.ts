@@ -1,0 +1,83 @@
+import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type WebGLRenderer } from 'three';
+import type { ParamValue, Schema } from '../../params/schema';
+import { SchemaMaterial } from '../SchemaMaterial';
+import { createLightUniforms, LIGHT_DEFINES, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
+import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
+
+const COLOR_UNIFORMS: Record<string, string> = {
+  emissive: 'slEmissive',
+  ambient: 'slAmbient',
+  diffuse: 'slDiffuse',
+  specular: 'slSpecular',
+};
+
+const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
+  specularModel: (v) => ['SL_SPECULAR_PHONG', v === 'phong'],
+  shading: (v) => ['SL_VERTEX_SHADING', v === 'vertex'],
+  space: (v) => ['SL_WORLD_SPACE', v === 'world'],
+  twoSided: (v) => ['SL_TWO_SIDED', v === true],
+};
+
+/**
+ * The shared base of every material that can be lit by the classic model
+ * (src/glsl/lighting): it owns the lighting options of LIGHTING_SCHEMA, reads three's
+ * scene lights into fixed-size uniforms before each draw, and leaves the surface
+ * colour to the subclass (SurfaceChunks).
+ */
+export abstract class LitMaterial extends SchemaMaterial {
+  protected constructor(owner: string, schema: Schema, options: Record<string, unknown>) {
+    super(owner, schema, options);
+  }
+
+  /** The subclass's surface colour code and its uniforms. */
+  protected abstract surface(): { chunks: SurfaceChunks; uniforms: Record<string, { value: unknown }> };
+  /** Whether the lighting model applies (a PatternMaterial can be unlit). */
+  protected abstract isLit(): boolean;
+  /** Subclass options; lighting options are handled here. */
+  protected abstract applySurfaceParam(name: string, value: ParamValue): void;
+
+  protected initShader(): void {
+    const { chunks, uniforms } = this.surface();
+    this.uniforms = {
+      ...createLightUniforms(),
+      slEmissive: { value: new Color() },
+      slAmbient: { value: new Color() },
+      slDiffuse: { value: new Color() },
+      slSpecular: { value: new Color() },
+      slShininess: { value: 30 },
+      opacity: { value: 1 },
+      ...uniforms,
+    };
+    this.defines = { ...LIGHT_DEFINES };
+    this.setDefine('SL_LIT', this.isLit());
+    this.vertexShader = litVertexShader(chunks);
+    this.fragmentShader = litFragmentShader(chunks);
+  }
+
+  protected setDefine(name: string, on: boolean): void {
+    if (on) this.defines[name] = '';
+    else delete this.defines[name];
+  }
+
+  protected applyParam(name: string, value: ParamValue): void {
+    if (name in COLOR_UNIFORMS) {
+      (this.uniforms[COLOR_UNIFORMS[name]].value as Color).copy(value as Color);
+    } else if (name === 'shininess') {
+      this.uniforms.slShininess.value = value;
+    } else if (name in PROGRAM_DEFINES) {
+      const [define, on] = PROGRAM_DEFINES[name](value);
+      this.setDefine(define, on);
+      // Two-sided lighting is pointless if back faces are culled.
+      if (name === 'twoSided') this.side = value ? DoubleSide : FrontSide;
+    } else if (name !== 'fixedLights') {
+      this.applySurfaceParam(name, value);
+    }
+  }
+
+  override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
+    this.uniforms.opacity.value = this.opacity;
+    if (!this.isLit()) return;
+    const lights = sceneLightsFor(scene, camera, renderer.info.render.frame);
+    updateLightUniforms(this.uniforms as never, lights, this.params.fixedLights as unknown as FixedLight[], camera, this.params.space as 'view' | 'world');
+  }
+}

@@ -1,0 +1,94 @@
+import type { Schema } from './schema';
+
+/** One light owned by a material rather than the scene (the lecture's `const vec3 lightDir`). */
+export const FIXED_LIGHT_SCHEMA = {
+  type: { type: 'enum', values: ['directional', 'point'], default: 'directional', doc: 'Directional (from a direction) or point (from a position).' },
+  frame: {
+    type: 'enum',
+    values: ['view', 'world'],
+    default: 'view',
+    doc: "Coordinates the light is given in: 'view' moves with the camera, 'world' stays put in the scene.",
+  },
+  direction: { type: 'vector3', default: [0, 0, 1], doc: 'Directional: the direction towards the light (normalised for you).' },
+  position: { type: 'vector3', default: [0, 0, 5], doc: 'Point: the light position.' },
+  color: { type: 'color', default: '#ffffff', doc: 'Light colour.' },
+  intensity: { type: 'number', default: 1, min: 0, ui: { min: 0, max: 4, step: 0.01 }, doc: 'Multiplies the colour.' },
+  distance: { type: 'number', default: 0, min: 0, doc: 'Point: cut-off distance (0 = none), as three.js PointLight.distance.' },
+  decay: { type: 'number', default: 2, min: 0, ui: { min: 0, max: 3, step: 0.01 }, doc: 'Point: falloff exponent, as three.js PointLight.decay.' },
+} as const satisfies Schema;
+
+/** Most lights of each kind a lit material takes; more are ignored with a warning. */
+export const MAX_LIGHTS = { directional: 8, point: 16, spot: 8, hemisphere: 4 } as const;
+
+/** The classic local lighting model's options, shared by every lit material. */
+export const LIGHTING_SCHEMA = {
+  emissive: { type: 'color', default: '#000000', group: 'Material', doc: 'c_e: light the surface gives off.' },
+  ambient: { type: 'color', default: '#ffffff', group: 'Material', doc: "c_a: the material's ambient reflectance, its own colour (three.js uses the diffuse colour)." },
+  diffuse: { type: 'color', default: '#ffffff', group: 'Material', doc: 'c_d: diffuse reflectance.' },
+  specular: { type: 'color', default: '#111111', group: 'Material', doc: 'c_s: specular reflectance.' },
+  shininess: {
+    type: 'number',
+    default: 30,
+    min: 0,
+    ui: { min: 0, max: 256, step: 0.5 },
+    group: 'Material',
+    doc: 'p: the specular exponent; higher is a smaller, sharper highlight.',
+  },
+  specularModel: {
+    type: 'enum',
+    values: ['blinn', 'phong'],
+    default: 'blinn',
+    program: true,
+    group: 'Model',
+    doc: "'blinn': (n·h)^p with the half vector; 'phong': (e·r)^p with the reflection vector.",
+  },
+  shading: {
+    type: 'enum',
+    values: ['fragment', 'vertex'],
+    default: 'fragment',
+    program: true,
+    group: 'Model',
+    doc: "'fragment': the model per pixel; 'vertex': per vertex, colour interpolated (Gouraud).",
+  },
+  space: {
+    type: 'enum',
+    values: ['view', 'world'],
+    default: 'view',
+    program: true,
+    group: 'Model',
+    doc: 'Coordinate system the lighting is computed in; both give the same image.',
+  },
+  twoSided: {
+    type: 'boolean',
+    default: false,
+    program: true,
+    group: 'Model',
+    doc: 'Light both faces (|n·l|, the normal turned towards each light); also renders back faces.',
+  },
+  fixedLights: {
+    type: 'list',
+    item: FIXED_LIGHT_SCHEMA,
+    max: 8,
+    default: [],
+    group: 'Lights',
+    doc: "Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.",
+  },
+} as const satisfies Schema;
+
+export const PHONG_MODEL_SCHEMA = {
+  ...LIGHTING_SCHEMA,
+  vertexColors: {
+    type: 'boolean',
+    default: false,
+    program: true,
+    group: 'Colour source',
+    doc: "Multiply c_d and c_a by the geometry's colour attribute.",
+  },
+  map: {
+    type: 'texture',
+    default: null,
+    program: true,
+    group: 'Colour source',
+    doc: 'A texture that multiplies c_d and c_a (sRGB textures are decoded as three decodes colour maps).',
+  },
+} as const satisfies Schema;

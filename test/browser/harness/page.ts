@@ -1,0 +1,55 @@
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { inject } from 'vitest';
+
+export interface Pixels {
+  width: number;
+  height: number;
+  /** RGBA, top row first. */
+  data: Uint8Array;
+}
+
+export interface EncodedPixels {
+  width: number;
+  height: number;
+  base64: string;
+}
+
+export const decodePixels = (p: EncodedPixels): Pixels => ({ width: p.width, height: p.height, data: new Uint8Array(Buffer.from(p.base64, 'base64')) });
+
+export interface HarnessPage {
+  page: Page;
+  browser: Browser;
+  /** Calls window.sl.scenes[name](args) in the page and returns its result. */
+  call<T>(name: string, args?: unknown): Promise<T>;
+  close(): Promise<void>;
+}
+
+/**
+ * Opens the harness page (test/browser/page) in the shared Chromium. Fails, never
+ * skips, when the page cannot get a WebGL2 context.
+ */
+export async function openHarness(path = '/test/browser/page/index.html'): Promise<HarnessPage> {
+  const browser = await chromium.connect(inject('wsEndpoint'));
+  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(inject('baseURL') + path);
+  await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: 60_000 }).catch(() => {
+    throw new Error(`harness page did not start: ${errors.join('; ') || 'no error reported'}`);
+  });
+  const webgl2 = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
+  if (!webgl2) throw new Error('Chromium gave no WebGL2 context: the browser tests need WebGL2 (SwiftShader flags in scripts/chromium.mjs).');
+  return {
+    page,
+    browser,
+    call: <T>(name: string, args?: unknown) =>
+      page.evaluate(
+        ([n, a]) => (window as unknown as { sl: { scenes: Record<string, (x: unknown) => unknown> } }).sl.scenes[n as string](a),
+        [name, args] as const,
+      ) as Promise<T>,
+    close: async () => {
+      await page.close();
+      await browser.close();
+    },
+  };
+}

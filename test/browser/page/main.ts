@@ -1,0 +1,3 @@
+import { registerScenes } from './registerScenes';
+
+registerScenes(import.meta.glob('./scenes/*.ts', { eager: true }));
