@@ -1,0 +1,3 @@
+export declare const CANDIDATES: string[];
+export declare function findChromium(): string | null;
+export declare const LAUNCH_ARGS: string[];

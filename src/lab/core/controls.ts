@@ -1,0 +1,85 @@
+import GUI from 'lil-gui';
+import type { Controller } from 'lil-gui';
+import type { Color } from 'three';
+import type { ParamSpec, Schema } from '../../params/schema';
+
+export interface SchemaControls {
+  /** Shows a new value without firing onChange (after a preset or an undo). */
+  set(name: string, value: unknown): void;
+  controllers: Record<string, Controller>;
+}
+
+// What a control edits: colours as sRGB hex text (THREE.Color holds linear values, and a
+// picker must show what the user typed), vectors as their three numbers.
+function toControl(spec: ParamSpec, value: unknown): unknown {
+  if (spec.type === 'color') return `#${(value as Color).getHexString()}`;
+  return value;
+}
+
+/**
+ * lil-gui controls for every option of a schema that has a control form (texture and
+ * list options are left to the page). Folders follow the schema's `group`; names,
+ * ranges, choices and tooltips all come from the schema entry.
+ */
+export function addSchemaControls(
+  gui: GUI,
+  schema: Schema,
+  values: Record<string, unknown>,
+  onChange: (name: string, value: unknown) => void,
+  options: { only?: readonly string[]; skip?: readonly string[] } = {},
+): SchemaControls {
+  const proxy: Record<string, unknown> = {};
+  const controllers: Record<string, Controller> = {};
+  const folders = new Map<string, GUI>();
+  const folderFor = (group: string | undefined): GUI => {
+    if (!group) return gui;
+    let f = folders.get(group);
+    if (!f) folders.set(group, (f = gui.addFolder(group)));
+    return f;
+  };
+  for (const [name, spec] of Object.entries(schema)) {
+    if (options.only && !options.only.includes(name)) continue;
+    if (options.skip?.includes(name)) continue;
+    if (spec.type === 'texture' || spec.type === 'list' || spec.type === 'vector3') continue;
+    proxy[name] = toControl(spec, values[name]);
+    const folder = folderFor(spec.group);
+    let c: Controller;
+    switch (spec.type) {
+      case 'color':
+        c = folder.addColor(proxy, name);
+        break;
+      case 'enum':
+        c = folder.add(proxy, name, [...spec.values]);
+        break;
+      case 'boolean':
+        c = folder.add(proxy, name);
+        break;
+      case 'number': {
+        const lo = spec.ui?.min ?? spec.min;
+        const hi = spec.ui?.max ?? spec.max;
+        c = lo !== undefined && hi !== undefined ? folder.add(proxy, name, lo, hi, spec.ui?.step ?? (spec.integer ? 1 : undefined)) : folder.add(proxy, name);
+        break;
+      }
+    }
+    c.onChange((v: unknown) => onChange(name, v));
+    c.domElement.title = spec.doc;
+    controllers[name] = c;
+  }
+  return {
+    controllers,
+    set(name, value) {
+      const spec = schema[name];
+      const c = controllers[name];
+      if (!spec || !c) return;
+      proxy[name] = toControl(spec, value);
+      c.updateDisplay();
+    },
+  };
+}
+
+/** The page's lil-gui panel, filling the lab's side panel. */
+export function createPanel(host: HTMLElement, title: string): GUI {
+  const gui = new GUI({ container: host, title });
+  gui.domElement.style.width = '100%';
+  return gui;
+}

@@ -1,0 +1,172 @@
+import { Color, DirectionalLight, Mesh, type BufferGeometry, type Material, MeshPhongMaterial, PerspectiveCamera, Scene, Vector3 } from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
+import { PHONG_MODEL_SCHEMA } from '../../../params/lighting';
+import { addSchemaControls, createPanel } from '../../core/controls';
+import type { LabPage, PageContext } from '../../core/page';
+import { createPageState } from '../../core/pageState';
+import { createSplitView } from '../../core/splitView';
+import { createViewport } from '../../core/viewport';
+import { LabLights } from './lights';
+import { presets } from './presets';
+import { probeGeometry, probeTexture } from './probe';
+import { LIGHTING_PAGE_SCHEMA } from './state';
+
+const FIXED: Record<string, { frame: 'view' | 'world'; direction: [number, number, number] } | null> = {
+  none: null,
+  'z-axis camera': { frame: 'view', direction: [0, 0, 1] },
+  'y-axis camera': { frame: 'view', direction: [0, 1, 0] },
+  'y-axis world': { frame: 'world', direction: [0, 1, 0] },
+};
+const MATERIAL_PREFIX = 'm.';
+
+// The page's starting look (a warm diffuse colour, a white highlight); URL and presets override it.
+const BASE_STATE = { 'm.diffuse': 'c8743a', 'm.specular': 'ffffff', 'm.shininess': '40' };
+
+function mount(given: PageContext): () => void {
+  const query = new URLSearchParams(BASE_STATE);
+  for (const [k, v] of given.query) query.set(k, v);
+  const ctx = { ...given, query };
+  const page = createPageState(ctx, 'Lighting page', LIGHTING_PAGE_SCHEMA, '', [MATERIAL_PREFIX]);
+  const mat = createPageState(ctx, 'PhongModelMaterial', PHONG_MODEL_SCHEMA, MATERIAL_PREFIX);
+  const view = createViewport(ctx.viewport);
+  const split = createSplitView(ctx.viewport);
+  const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
+  ctx.viewport.append(note);
+
+  const camera = new PerspectiveCamera(40, 1, 0.1, 100);
+  camera.position.set(0, 0, 4.2);
+  const orbit = new OrbitControls(camera, view.canvas);
+  orbit.enableDamping = true;
+  view.onResize((w, h) => {
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  });
+
+  const scene = new Scene();
+  scene.background = new Color(0x07080b);
+  const lights = new LabLights();
+  scene.add(lights, camera);
+  // three's half has no material-owned lights: a camera-attached or world light stands in.
+  const fixedStandIn = new DirectionalLight();
+  scene.add(fixedStandIn, fixedStandIn.target);
+
+  const texture = probeTexture();
+  const ours = new PhongModelMaterial();
+  const theirs = new MeshPhongMaterial();
+  // three names a program after its material's name: that is how the overlay counts them.
+  ours.name = 'PhongModelMaterial';
+  theirs.name = 'MeshPhongMaterial';
+  const mesh = new Mesh<BufferGeometry, Material>(probeGeometry("sphere", 64), ours);
+  scene.add(mesh);
+
+  const materialOptions = (): Record<string, unknown> => {
+    const v = mat.values;
+    const fixed = FIXED[page.values.fixedLight as string];
+    return {
+      ...v,
+      vertexColors: page.values.colorSource === 'vertex',
+      map: page.values.colorSource === 'texture' ? texture : null,
+      fixedLights: fixed ? [{ type: 'directional', ...fixed, intensity: 1 }] : [],
+    };
+  };
+
+  let geometryKey = '';
+  const apply = () => {
+    const p = page.values;
+    ours.setOptions(materialOptions());
+    const m = mat.values;
+    theirs.color.copy(m.diffuse as Color);
+    theirs.emissive.copy(m.emissive as Color);
+    theirs.specular.copy(m.specular as Color);
+    theirs.shininess = m.shininess as number;
+    theirs.flatShading = false;
+    theirs.vertexColors = ours.vertexColors;
+    theirs.map = ours.map;
+    theirs.side = ours.side;
+    theirs.needsUpdate = true;
+    const key = `${p.probe}/${p.segments}`;
+    if (key !== geometryKey) {
+      mesh.geometry.dispose();
+      mesh.geometry = probeGeometry(p.probe as string, p.segments as number);
+      geometryKey = key;
+      if (p.probe === 'plane' && mat.values.twoSided) camera.position.set(0.6, 0.4, -4.2);
+    }
+    lights.apply(p);
+    split.setEnabled(p.compare !== 'off');
+    split.setLabels('PhongModelMaterial (shading-lab)', `MeshPhongMaterial (three.js)${p.piCompensate ? ', lights × π' : ''}`);
+  };
+  apply();
+
+  const gui = createPanel(ctx.panel, 'Lighting');
+  const onMaterial = (name: string, value: unknown) => {
+    if (!mat.set(name, value)) return;
+    apply();
+    mat.save();
+  };
+  const onPage = (name: string, value: unknown) => {
+    if (!page.set(name, value)) return;
+    apply();
+    page.save();
+  };
+  addSchemaControls(gui, PHONG_MODEL_SCHEMA, mat.values, onMaterial);
+  addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, onPage);
+  for (const f of gui.folders.slice(4)) f.close();
+
+  const standInDir = new Vector3();
+  const stop = view.loop((t) => {
+    orbit.update();
+    lights.animate(t);
+    const fixed = FIXED[page.values.fixedLight as string];
+    fixedStandIn.visible = false;
+    if (fixed) {
+      standInDir.fromArray(fixed.direction);
+      if (fixed.frame === 'view') standInDir.transformDirection(camera.matrixWorld);
+      fixedStandIn.position.copy(standInDir);
+    }
+    const r = view.renderer;
+    split.render(
+      r,
+      () => r.render(scene, camera),
+      () => {
+        // three's half: its material, and its lights × π when compensating (three divides by π).
+        const scaleBy = page.values.piCompensate ? Math.PI : 1;
+        const all = lights.all();
+        for (const l of all) l.intensity *= scaleBy;
+        fixedStandIn.visible = !!fixed;
+        fixedStandIn.intensity = scaleBy;
+        mesh.material = theirs;
+        r.render(scene, camera);
+        mesh.material = ours;
+        fixedStandIn.visible = false;
+        for (const l of all) l.intensity /= scaleBy;
+      },
+    );
+    const programs = view.renderer.info.programs ?? [];
+    const count = (name: string) => programs.filter((pr) => pr.name === name).length;
+    note.textContent = `shader programs — PhongModelMaterial: ${count('PhongModelMaterial')} · MeshPhongMaterial: ${count('MeshPhongMaterial')}`;
+  });
+
+  return () => {
+    stop();
+    gui.destroy();
+    orbit.dispose();
+    split.dispose();
+    ours.dispose();
+    theirs.dispose();
+    texture.dispose();
+    mesh.geometry.dispose();
+    view.dispose();
+  };
+}
+
+export const page: LabPage = {
+  id: 'lighting',
+  title: 'Lighting',
+  order: 1,
+  description:
+    'The classic local lighting model — emissive + ambient + diffuse + specular — on the sphere test probe, next to three.js’s MeshPhongMaterial under the same lights. Drag to orbit; drag the divider to compare.',
+  presets,
+  mount,
+};
+

@@ -1,0 +1,51 @@
+import type { Schema } from '../../../params/schema';
+
+const light = (group: string, on: boolean, color: string, intensity: number, [x, y, z]: [number, number, number]) =>
+  ({
+    [`${group}.on`]: { type: 'boolean', default: on, group: title(group), doc: `Switch the ${title(group).toLowerCase()} on or off (ours never recompiles).` },
+    [`${group}.color`]: { type: 'color', default: color, group: title(group), doc: 'Light colour.' },
+    [`${group}.intensity`]: { type: 'number', default: intensity, min: 0, ui: { min: 0, max: 4, step: 0.01 }, group: title(group), doc: 'c_light = colour × intensity.' },
+    [`${group}.x`]: { type: 'number', default: x, ui: { min: -6, max: 6, step: 0.05 }, group: title(group), doc: 'Position x (world).' },
+    [`${group}.y`]: { type: 'number', default: y, ui: { min: -6, max: 6, step: 0.05 }, group: title(group), doc: 'Position y (world).' },
+    [`${group}.z`]: { type: 'number', default: z, ui: { min: -6, max: 6, step: 0.05 }, group: title(group), doc: 'Position z (world).' },
+  }) as const;
+
+function title(group: string): string {
+  return { dir: 'Directional light', point: 'Point light', spot: 'Spot light' }[group] ?? group;
+}
+
+/** The Lighting page's own settings (the material's options come from PHONG_MODEL_SCHEMA). */
+export const LIGHTING_PAGE_SCHEMA = {
+  probe: { type: 'enum', values: ['sphere', 'plane', 'torus knot'], default: 'sphere', group: 'Probe', doc: 'The sphere is the test probe; the plane shows two-sided lighting from behind.' },
+  segments: { type: 'number', integer: true, default: 64, min: 3, max: 256, ui: { min: 3, max: 128, step: 1 }, group: 'Probe', doc: 'Tessellation: few segments make per-vertex (Gouraud) shading visible.' },
+  colorSource: { type: 'enum', values: ['uniform', 'vertex', 'texture'], default: 'uniform', group: 'Probe', doc: 'Where c_d and c_a come from: the material, the vertices (a colour attribute) or a texture.' },
+  fixedLight: {
+    type: 'enum',
+    values: ['none', 'z-axis camera', 'y-axis camera', 'y-axis world'],
+    default: 'none',
+    group: 'Probe',
+    doc: "A light owned by the material, as the lecture's const vec3 lightDir: along the camera's Z or Y axis, or the world's Y axis.",
+  },
+  compare: { type: 'enum', values: ['MeshPhongMaterial', 'off'], default: 'MeshPhongMaterial', group: 'Compare', doc: "Right half: three's own MeshPhongMaterial under the same lights." },
+  piCompensate: {
+    type: 'boolean',
+    default: true,
+    group: 'Compare',
+    doc: "three's Phong divides by π (physical light units); multiply its lights by π so both halves get the same light.",
+  },
+  ambient: { type: 'color', default: '#1a1a26', group: 'Ambient light', doc: 'AmbientLight colour × intensity: l_a.' },
+  hemisphere: { type: 'boolean', default: false, group: 'Ambient light', doc: 'Add a HemisphereLight (sky blue above, brown below) into l_a.' },
+  ...light('dir', true, '#ffffff', 1, [3, 4, 5]),
+  ...light('point', false, '#ffaa55', 2, [-2.5, 1.5, 2.5]),
+  ...light('spot', false, '#88bbff', 3, [0, 4, 2]),
+  extraLights: {
+    type: 'number',
+    integer: true,
+    default: 0,
+    min: 0,
+    max: 12,
+    ui: { min: 0, max: 12, step: 1 },
+    group: 'Compare',
+    doc: 'Extra coloured point lights circling the probe: watch three’s program count grow while ours stays.',
+  },
+} as const satisfies Schema;

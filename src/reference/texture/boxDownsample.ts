@@ -1,0 +1,36 @@
+import type { TexImage } from './image';
+
+/**
+ * One box-filtered mip level: each texel the average of the 2×2 texels under it
+ * (odd sizes: the next level is ⌊n/2⌋, at least 1, and the box covers the texels
+ * that map into it). Values are averaged as given: pass linear values for a colour
+ * texture, which is what a correct mip chain averages.
+ */
+export function boxDownsample(img: TexImage): TexImage & { data: Float32Array } {
+  const width = Math.max(1, img.width >> 1);
+  const height = Math.max(1, img.height >> 1);
+  const fx = img.width / width;
+  const fy = img.height / height;
+  const data = new Float32Array(width * height * 4);
+  for (let j = 0; j < height; j++) {
+    for (let i = 0; i < width; i++) {
+      const sum = [0, 0, 0, 0];
+      for (let y = j * fy; y < (j + 1) * fy; y++) {
+        for (let x = i * fx; x < (i + 1) * fx; x++) {
+          const k = (y * img.width + x) * 4;
+          for (let c = 0; c < 4; c++) sum[c] += img.data[k + c];
+        }
+      }
+      const n = fx * fy;
+      data.set(sum.map((s) => s / n), (j * width + i) * 4);
+    }
+  }
+  return { width, height, data };
+}
+
+/** The whole chain, level 0 (the image itself) down to 1×1. */
+export function boxMipChain(img: TexImage): TexImage[] {
+  const chain: TexImage[] = [img];
+  while (chain[chain.length - 1].width > 1 || chain[chain.length - 1].height > 1) chain.push(boxDownsample(chain[chain.length - 1]));
+  return chain;
+}
