@@ -1,0 +1,166 @@
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
+import { compare, diffImages } from './lighting/compare';
+import { fragmentReference, vertexReference } from './lighting/reference';
+import type { LightingSceneSpec, LightSpec } from '../shared/lightingScene';
+
+// GPU pixels against the TypeScript twins: within 2/255 per channel on ≥ 99% of the probe's interior.
+const TOLERANCE = 2;
+const FRACTION = 0.99;
+
+let h: HarnessPage;
+beforeAll(async () => {
+  h = await openHarness();
+});
+afterAll(async () => h?.close());
+
+const sphere = (lights: LightSpec[], material: Record<string, unknown> = {}, extra: Partial<LightingSceneSpec> = {}): LightingSceneSpec => ({
+  size: 256,
+  geometry: { kind: 'sphere', widthSegments: 160, heightSegments: 120 },
+  camera: { position: [0.4, 0.3, 3.2], target: [0, 0, 0], fov: 45 },
+  lights,
+  material: { diffuse: 0xc8743a, ambient: 0x3355aa, specular: 0xffffff, shininess: 40, ...material },
+  ...extra,
+});
+
+async function render(spec: LightingSceneSpec): Promise<{ pixels: Pixels; programs: number }> {
+  const out = await h.call<{ pixels: EncodedPixels; programs: number }>('renderLighting', spec);
+  return { pixels: decodePixels(out.pixels), programs: out.programs };
+}
+
+async function expectMatchesReference(spec: LightingSceneSpec, reference = fragmentReference(spec)) {
+  const { pixels } = await render(spec);
+  const c = compare(pixels, reference, TOLERANCE);
+  expect(c.compared, 'enough interior pixels to judge').toBeGreaterThan(15000);
+  expect(c.range, 'the reference image is not flat').toBeGreaterThan(30);
+  expect(c.withinFraction, `within ${TOLERANCE}/255 (worst ${c.worst}/255)`).toBeGreaterThanOrEqual(FRACTION);
+  return { pixels, comparison: c };
+}
+
+const DIRECTIONAL: LightSpec = { kind: 'directional', color: 0xffffff, intensity: 1, position: [3, 4, 5], target: [0, 0, 0] };
+const POINT: LightSpec = { kind: 'point', color: 0xffcc88, intensity: 6, position: [1.6, 1.2, 2.0], distance: 8, decay: 2 };
+const SPOT: LightSpec = { kind: 'spot', color: 0x88ccff, intensity: 10, position: [-0.5, 2.2, 2.4], target: [0, 0, 0], angle: Math.PI / 11, penumbra: 0.4, decay: 1.5 };
+const HEMI: LightSpec = { kind: 'hemisphere', color: 0x99bbff, groundColor: 0x553311, intensity: 1.2, position: [0.3, 1, 0.2] };
+const AMBIENT: LightSpec = { kind: 'ambient', color: 0x808080, intensity: 1 };
+
+describe('PhongModelMaterial against the reference, each of three.js’s lights alone', () => {
+  it('AmbientLight: c_e + c_a·l_a with the material’s own ambient colour', async () => {
+    // A faint directional light keeps the image from being flat; the ambient term dominates.
+    await expectMatchesReference(sphere([AMBIENT, { ...DIRECTIONAL, intensity: 0.15 }], { emissive: 0x101010 }));
+  });
+  it('HemisphereLight: mix(ground, sky, 0.5·n·up + 0.5) into l_a', async () => {
+    await expectMatchesReference(sphere([HEMI], { specular: 0x000000 }));
+  });
+  it('DirectionalLight', async () => {
+    await expectMatchesReference(sphere([DIRECTIONAL]));
+  });
+  it('PointLight with distance cut-off and decay', async () => {
+    await expectMatchesReference(sphere([POINT]));
+  });
+  it('SpotLight with cone and penumbra crossing the sphere', async () => {
+    await expectMatchesReference(sphere([SPOT, { ...AMBIENT, intensity: 0.2 }]));
+  });
+  it('three lights of different kinds together', async () => {
+    await expectMatchesReference(sphere([DIRECTIONAL, POINT, SPOT, { ...AMBIENT, intensity: 0.3 }]));
+  });
+});
+
+describe('specular models, spaces, sides and colour sources', () => {
+  it('Blinn-Phong (n·h)^p and Phong (e·r)^p each match, and differ from each other', async () => {
+    const blinn = await expectMatchesReference(sphere([DIRECTIONAL], { specularModel: 'blinn', shininess: 60 }));
+    const phong = await expectMatchesReference(sphere([DIRECTIONAL], { specularModel: 'phong', shininess: 60 }));
+    expect(diffImages(blinn.pixels, phong.pixels).max).toBeGreaterThan(20);
+  });
+
+  it("'view' and 'world' space both match, and agree within 1/255", async () => {
+    const lights = [DIRECTIONAL, POINT, SPOT];
+    const view = await expectMatchesReference(sphere(lights, { space: 'view' }));
+    const world = await expectMatchesReference(sphere(lights, { space: 'world' }));
+    expect(diffImages(view.pixels, world.pixels).max).toBeLessThanOrEqual(1);
+  });
+
+  it('twoSided lights the back of a plane from the viewer’s side (|n·l|)', async () => {
+    const spec: LightingSceneSpec = {
+      size: 256,
+      geometry: { kind: 'plane' },
+      camera: { position: [0.5, 0.4, -2.6], target: [0, 0, 0], fov: 50 },
+      lights: [{ kind: 'point', color: 0xffffff, intensity: 3, position: [0.3, 0.2, -1.2], decay: 1 }],
+      material: { twoSided: true, diffuse: 0x88aa55, specular: 0xffffff, shininess: 20 },
+    };
+    await expectMatchesReference(spec);
+    // One-sided, the same back face is culled: nothing of the lit plane remains.
+    const oneSided = await render({ ...spec, material: { ...spec.material, twoSided: false } });
+    const lit = fragmentReference(spec);
+    let bright = 0;
+    for (let k = 0; k < 256 * 256; k++) if (lit.mask[k] && oneSided.pixels.data[k * 4 + 1] > 10) bright++;
+    expect(bright).toBe(0);
+  });
+
+  it('vertexColors multiplies c_d and c_a by the colour attribute', async () => {
+    await expectMatchesReference(sphere([DIRECTIONAL, { ...AMBIENT, intensity: 0.4 }], { diffuse: 0xffffff, ambient: 0xffffff }, { vertexColors: true }));
+  });
+
+  it('map multiplies c_d and c_a by the sRGB-decoded texture', async () => {
+    await expectMatchesReference(sphere([DIRECTIONAL, { ...AMBIENT, intensity: 0.4 }], { diffuse: 0xffffff, ambient: 0xffffff, specular: 0x333333 }, { texture: true }));
+  });
+});
+
+describe('fixedLights: lights owned by the material', () => {
+  const at = (position: [number, number, number], frame: 'view' | 'world') =>
+    sphere([], { fixedLights: [{ type: 'directional', frame, direction: [0.3, 0.6, 1], intensity: 1 }, { type: 'point', frame, position: [1, 1, 2], intensity: 2, decay: 1 }] }, {
+      camera: { position, target: [0, 0, 0], fov: 45 },
+    });
+  const A: [number, number, number] = [0, 0, 3.2];
+  // Same distance as A, seen from elsewhere: only the camera's orientation differs.
+  const B = [2.4, 1.2, 1.8].map((c) => (c * 3.2) / Math.hypot(2.4, 1.2, 1.8)) as [number, number, number];
+
+  it("a 'view' light follows the camera: same image from two camera positions", async () => {
+    const a = await expectMatchesReference(at(A, 'view'));
+    const b = await expectMatchesReference(at(B, 'view'));
+    // The sphere is symmetric and the light moves with the camera: the pictures agree.
+    expect(diffImages(a.pixels, b.pixels).fractionOver(2)).toBeLessThan(0.01);
+  });
+
+  it("a 'world' light stays put: the picture changes when the camera moves", async () => {
+    const a = await expectMatchesReference(at(A, 'world'));
+    const b = await expectMatchesReference(at(B, 'world'));
+    expect(diffImages(a.pixels, b.pixels).fractionOver(10)).toBeGreaterThan(0.2);
+  });
+});
+
+describe("shading: 'vertex' (Gouraud)", () => {
+  const coarse = (shading: string) =>
+    sphere([DIRECTIONAL, { ...POINT, intensity: 3 }], { shading, shininess: 60 }, { geometry: { kind: 'sphere', widthSegments: 14, heightSegments: 9 } });
+
+  it('matches the model evaluated at the vertices and interpolated', async () => {
+    const spec = coarse('vertex');
+    await expectMatchesReference(spec, vertexReference(spec));
+  });
+
+  it('differs visibly from per-fragment shading at the highlight', async () => {
+    const vertex = await render(coarse('vertex'));
+    const fragment = await render(coarse('fragment'));
+    expect(diffImages(vertex.pixels, fragment.pixels).max).toBeGreaterThan(40);
+  });
+});
+
+describe('three.js lights never rebuild the program', () => {
+  const spec = sphere([DIRECTIONAL, POINT]);
+
+  it('hiding, showing, adding and removing lights keeps renderer.info.programs.length', async () => {
+    const counts = await h.call<Record<string, number>>('programCountsUnderLightChanges', { spec, which: 'ours' });
+    const values = Object.values(counts);
+    expect(values.length).toBeGreaterThan(5);
+    expect(new Set(values).size, JSON.stringify(counts)).toBe(1);
+  });
+
+  it('while MeshPhongMaterial compiles a new program for the same changes (three.js issue 20304)', async () => {
+    const counts = await h.call<Record<string, number>>('programCountsUnderLightChanges', { spec, which: 'three' });
+    expect(counts['add five more point lights']).toBeGreaterThan(counts.start);
+  });
+
+  it('an option that needs another program does get one', async () => {
+    const { before, after } = await h.call<{ before: number; after: number }>('programCountAfterModelChange', spec);
+    expect(after).toBeGreaterThan(before);
+  });
+});
