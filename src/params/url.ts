@@ -12,8 +12,8 @@ export function formatParam(spec: ParamSpec, value: unknown): string | undefined
     case 'boolean':
       return String(value);
     case 'vector3': {
-      const v = value as { x: number; y: number; z: number };
-      return [v.x, v.y, v.z].map((c) => Number(c.toPrecision(6))).join(',');
+      const v = value as { x: number; y: number; z: number } | number[];
+      return (Array.isArray(v) ? v : [v.x, v.y, v.z]).map((c) => Number(c.toPrecision(6))).join(',');
     }
     case 'list':
       return JSON.stringify(

@@ -4,6 +4,8 @@ import type { PageContext } from './page';
 
 export interface PageState {
   values: Record<string, ParamValue>;
+  /** What was wrong with the URL (bad values, unknown keys); the page reports these once mounted. */
+  problems: string[];
   /** Validates and stores one value; a bad one is reported and the last good value kept. Returns whether it was taken. */
   set(name: string, value: unknown): boolean;
   /** Writes the state to the URL (only values that differ from the defaults). */
@@ -12,7 +14,7 @@ export interface PageState {
 
 /**
  * A page's state, declared by a schema: read from the URL (bad or unknown entries are
- * reported, defaults kept), edited through `set`, written back to the URL.
+ * listed in `problems`, defaults kept), edited through `set`, written back to the URL.
  * Several schemas can share one URL through key prefixes (e.g. 'm.' for the material).
  */
 export function createPageState(ctx: PageContext, owner: string, schema: Schema, prefix = '', known: readonly string[] = []): PageState {
@@ -27,10 +29,10 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
       if (!mine && !known.some((k) => key.startsWith(k))) messages.push(`URL: unknown setting "${key}" ignored.`);
     }
   }
-  if (messages.length) ctx.report(messages);
   const defaultValues = defaults(owner, schema);
   return {
     values,
+    problems: messages,
     set(name, value) {
       try {
         values[name] = validateParam(owner, name, schema[name], value);

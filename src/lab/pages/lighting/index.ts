@@ -29,6 +29,7 @@ function mount(given: PageContext): () => void {
   const ctx = { ...given, query };
   const page = createPageState(ctx, 'Lighting page', LIGHTING_PAGE_SCHEMA, '', [MATERIAL_PREFIX]);
   const mat = createPageState(ctx, 'PhongModelMaterial', PHONG_MODEL_SCHEMA, MATERIAL_PREFIX);
+  ctx.report([...mat.problems, ...page.problems]);
   const view = createViewport(ctx.viewport);
   const split = createSplitView(ctx.viewport);
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });

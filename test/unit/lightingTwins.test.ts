@@ -1,0 +1,75 @@
+import { describe, expect, it } from 'vitest';
+import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, spotAttenuation } from '../../src/reference/lighting/index';
+import { normalize, type Vec3 } from '../../src/reference/vec3';
+
+const n: Vec3 = [0, 0, 1];
+
+describe('lighting twins', () => {
+  it('lambert clamps n·l at zero; the two-sided form is |n·l|', () => {
+    expect(lambert(n, normalize([0, 1, 1]))).toBeCloseTo(Math.SQRT1_2);
+    expect(lambert(n, [0, 0, -1])).toBe(0);
+    expect(lambertTwoSided(n, [0, 0, -1])).toBe(1);
+  });
+
+  it('Phong (e·r)^p and Blinn (n·h)^p peak at the mirror direction and vanish behind the surface', () => {
+    const l = normalize([1, 0, 1]);
+    const mirror = normalize([-1, 0, 1]);
+    expect(phongSpecular(n, l, mirror, 50)).toBeCloseTo(1);
+    expect(blinnSpecular(n, l, mirror, 50)).toBeCloseTo(1);
+    const off = normalize([-1, 0.3, 1]);
+    expect(phongSpecular(n, l, off, 50)).toBeLessThan(blinnSpecular(n, l, off, 50));
+    expect(phongSpecular(n, [0, 0, -1], [0, 0, 1], 10)).toBe(0);
+    expect(blinnSpecular(n, normalize([0, 1, -0.01]), [0, 0, 1], 1)).toBe(0);
+  });
+
+  it('0^0 is 1 and l = -e gives no NaN', () => {
+    expect(blinnSpecular(n, [0, 0, 1], [0, 0, 1], 0)).toBe(1);
+    expect(Number.isNaN(blinnSpecular(n, [1, 0, 0], [-1, 0, 0], 8))).toBe(false);
+  });
+
+  it("distanceAttenuation is three.js's getDistanceAttenuation", () => {
+    const three = (d: number, cutoff: number, decay: number) => {
+      let f = 1 / Math.max(Math.pow(d, decay), 0.01);
+      if (cutoff > 0) f *= Math.pow(Math.min(Math.max(1 - Math.pow(d / cutoff, 4), 0), 1), 2);
+      return f;
+    };
+    for (const [d, c, k] of [[1, 0, 2], [2.5, 0, 1], [2, 3, 2], [3.5, 3, 2], [0.01, 0, 2], [4, 10, 0]]) {
+      expect(distanceAttenuation(d, c, k)).toBeCloseTo(three(d, c, k), 12);
+    }
+  });
+
+  it('spotAttenuation is 0 outside the cone, 1 inside the penumbra', () => {
+    const cone = Math.cos(0.5);
+    const inner = Math.cos(0.3);
+    expect(spotAttenuation(cone, inner, Math.cos(0.6))).toBe(0);
+    expect(spotAttenuation(cone, inner, Math.cos(0.2))).toBe(1);
+    const mid = spotAttenuation(cone, inner, Math.cos(0.4));
+    expect(mid).toBeGreaterThan(0);
+    expect(mid).toBeLessThan(1);
+  });
+
+  it('hemisphereIrradiance is sky straight up, ground straight down, the mean sideways', () => {
+    const sky: Vec3 = [0, 0, 1];
+    const ground: Vec3 = [1, 0, 0];
+    expect(hemisphereIrradiance([0, 1, 0], [0, 1, 0], sky, ground)).toEqual(sky);
+    expect(hemisphereIrradiance([0, -1, 0], [0, 1, 0], sky, ground)).toEqual(ground);
+    expect(hemisphereIrradiance([1, 0, 0], [0, 1, 0], sky, ground)).toEqual([0.5, 0, 0.5]);
+  });
+
+  it('the model: the surface colour scales diffuse and ambient, not emissive or specular', () => {
+    const s = { emissive: [0.1, 0, 0] as Vec3, ambient: [0.5, 0.5, 0.5] as Vec3, diffuse: [1, 1, 1] as Vec3, specular: [1, 1, 1] as Vec3, shininess: 10 };
+    const t = phongLight({ scaled: [0.2, 0.2, 0.2], add: s.emissive }, s, n, [0, 0, 1], [0, 0, 1], [1, 1, 1], { specularModel: 'blinn', twoSided: false });
+    // scaled = ambient 0.2 + diffuse 1; add = emissive + specular 1
+    expect(phongColor(t, [0, 0, 0])).toEqual([1.1, 1, 1]);
+    expect(phongColor(t, [1, 0, 0])[0]).toBeCloseTo(2.3);
+  });
+
+  it('two-sided turns the normal towards the light for diffuse and specular', () => {
+    const s = { emissive: [0, 0, 0] as Vec3, ambient: [0, 0, 0] as Vec3, diffuse: [1, 1, 1] as Vec3, specular: [1, 1, 1] as Vec3, shininess: 10 };
+    const behind: Vec3 = [0, 0, -1];
+    const one = phongLight({ scaled: [0, 0, 0], add: [0, 0, 0] }, s, n, behind, behind, [1, 1, 1], { specularModel: 'phong', twoSided: false });
+    const two = phongLight({ scaled: [0, 0, 0], add: [0, 0, 0] }, s, n, behind, behind, [1, 1, 1], { specularModel: 'phong', twoSided: true });
+    expect(phongColor(one, [1, 1, 1])).toEqual([0, 0, 0]);
+    expect(phongColor(two, [1, 1, 1])[0]).toBeCloseTo(2);
+  });
+});
