@@ -17,8 +17,12 @@ export const FIXED_LIGHT_SCHEMA = {
   decay: { type: 'number', default: 2, min: 0, ui: { min: 0, max: 3, step: 0.01 }, doc: 'Point: falloff exponent, as three.js PointLight.decay.' },
 } as const satisfies Schema;
 
-/** Most lights of each kind a lit material takes; more are ignored with a warning. */
-export const MAX_LIGHTS = { directional: 8, point: 16, spot: 8, hemisphere: 4 } as const;
+/**
+ * Most directional + point + spot lights (any mix, fixed lights included) a lit material
+ * takes at once; more are ignored with a warning. Ambient and hemisphere lights have no
+ * limit: they fold into two uniforms (see src/glsl/lighting/hemisphereAmbient.glsl).
+ */
+export const MAX_LIGHTS = 24;
 
 /** The classic local lighting model's options, shared by every lit material. */
 export const LIGHTING_SCHEMA = {

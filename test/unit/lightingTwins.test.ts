@@ -73,3 +73,23 @@ describe('lighting twins', () => {
     expect(phongColor(two, [1, 1, 1])[0]).toBeCloseTo(2);
   });
 });
+
+describe('packed lights', () => {
+  it('folded hemisphere lights equal the sum of each light’s mix(ground, sky, 0.5·n·up + 0.5)', async () => {
+    const { packLights, hemisphereAmbient, hemisphereIrradiance } = await import('../../src/reference/lighting/index');
+    const hemis = [
+      { direction: normalize([0.2, 1, 0.1]), skyColor: [0.4, 0.5, 0.9] as Vec3, groundColor: [0.3, 0.2, 0.1] as Vec3 },
+      { direction: normalize([1, -0.5, 0.3]), skyColor: [0.1, 0.8, 0.2] as Vec3, groundColor: [0, 0, 0.4] as Vec3 },
+    ];
+    const packed = packLights({ ambient: [0.05, 0.05, 0.05], hemisphere: hemis, directional: [], point: [], spot: [] });
+    for (const nn of [[0, 1, 0], [1, 0, 0], [0.3, -0.8, 0.5], [0, 0, -1]] as Vec3[]) {
+      const n = normalize(nn);
+      const sum = hemis.reduce<Vec3>((acc, h) => {
+        const c = hemisphereIrradiance(n, h.direction, h.skyColor, h.groundColor);
+        return [acc[0] + c[0], acc[1] + c[1], acc[2] + c[2]];
+      }, [0.05, 0.05, 0.05]);
+      const folded = hemisphereAmbient(n, packed.ambient, packed.hemisphereGradient);
+      for (let i = 0; i < 3; i++) expect(folded[i]).toBeCloseTo(sum[i], 12);
+    }
+  });
+});

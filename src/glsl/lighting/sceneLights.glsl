@@ -1,50 +1,32 @@
-// sceneLights — three.js's lights (and the material's fixed lights) as fixed-size uniform
-// arrays with live counts, so adding, removing or hiding a light never needs a new program
-// (three's own materials recompile on every change of light count: three.js issue 20304).
-// Positions and directions arrive already in the lighting space (view or world).
-struct SlDirectionalLight { vec3 direction; vec3 color; };
-struct SlPointLight { vec3 position; vec3 color; float distance; float decay; };
-struct SlSpotLight { vec3 position; vec3 direction; vec3 color; float distance; float decay; float coneCos; float penumbraCos; };
-struct SlHemisphereLight { vec3 direction; vec3 skyColor; vec3 groundColor; };
-
+// sceneLights — three.js's lights (and the material's fixed lights) as uniforms with a live
+// count, so adding, removing or hiding a light never needs a new program (three's own
+// materials recompile on every change of light count: three.js issue 20304).
+// Directional, point and spot lights share one packed form and one loop — loops are what
+// cost in a fragment shader, not the data:
+//   position.w = 0: a direction towards the light (unit), else a position (w = 1);
+//   falloff = (cut-off distance, decay, cone cos, penumbra cos); non-spots get a cone that
+//   lets everything through and directional lights a decay of 0, so every kind runs the
+//   same code with no branch. Ambient and hemisphere lights arrive folded (hemisphereAmbient).
+// Positions and directions are already in the lighting space (view or world).
 uniform vec3 slAmbientLight;
-uniform SlDirectionalLight slDirectionalLights[SL_MAX_DIRECTIONAL];
-uniform SlPointLight slPointLights[SL_MAX_POINT];
-uniform SlSpotLight slSpotLights[SL_MAX_SPOT];
-uniform SlHemisphereLight slHemisphereLights[SL_MAX_HEMISPHERE];
-uniform int slDirectionalCount;
-uniform int slPointCount;
-uniform int slSpotCount;
-uniform int slHemisphereCount;
+uniform mat3 slHemisphereGradient;
+uniform vec4 slLightPosition[SL_MAX_LIGHTS];
+uniform vec3 slLightColor[SL_MAX_LIGHTS];
+uniform vec3 slLightAxis[SL_MAX_LIGHTS];
+uniform vec4 slLightFalloff[SL_MAX_LIGHTS];
+uniform int slLightCount;
 
 // The whole model at point p with unit normal n and unit eye vector e.
 PhongTerms phongSceneLights(PhongSurface s, vec3 p, vec3 n, vec3 e) {
-  vec3 ambient = slAmbientLight;
-  for (int i = 0; i < SL_MAX_HEMISPHERE; i++) {
-    if (i >= slHemisphereCount) break;
-    SlHemisphereLight h = slHemisphereLights[i];
-    ambient += hemisphereIrradiance(n, h.direction, h.skyColor, h.groundColor);
-  }
-  PhongTerms t = phongBegin(s, ambient);
-  for (int i = 0; i < SL_MAX_DIRECTIONAL; i++) {
-    if (i >= slDirectionalCount) break;
-    phongLight(t, s, n, slDirectionalLights[i].direction, e, slDirectionalLights[i].color);
-  }
-  for (int i = 0; i < SL_MAX_POINT; i++) {
-    if (i >= slPointCount) break;
-    SlPointLight L = slPointLights[i];
-    vec3 toLight = L.position - p;
-    float d = length(toLight);
-    phongLight(t, s, n, toLight / d, e, L.color * distanceAttenuation(d, L.distance, L.decay));
-  }
-  for (int i = 0; i < SL_MAX_SPOT; i++) {
-    if (i >= slSpotCount) break;
-    SlSpotLight L = slSpotLights[i];
-    vec3 toLight = L.position - p;
+  PhongTerms t = phongBegin(s, hemisphereAmbient(n, slAmbientLight, slHemisphereGradient));
+  for (int i = 0; i < slLightCount; i++) {
+    vec4 position = slLightPosition[i];
+    vec4 falloff = slLightFalloff[i];
+    vec3 toLight = position.xyz - p * position.w;
     float d = length(toLight);
     vec3 l = toLight / d;
-    float cone = spotAttenuation(L.coneCos, L.penumbraCos, dot(l, L.direction));
-    phongLight(t, s, n, l, e, L.color * cone * distanceAttenuation(d, L.distance, L.decay));
+    float k = distanceAttenuation(d, falloff.x, falloff.y) * spotAttenuation(falloff.z, falloff.w, dot(l, slLightAxis[i]));
+    phongLight(t, s, n, l, e, slLightColor[i] * k);
   }
   return t;
 }

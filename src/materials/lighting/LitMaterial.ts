@@ -1,7 +1,7 @@
 import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type WebGLRenderer } from 'three';
 import type { ParamValue, Schema } from '../../params/schema';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { createLightUniforms, LIGHT_DEFINES, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
+import { createLightUniforms, LIGHT_DEFINES, lightSet, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 
 const COLOR_UNIFORMS: Record<string, string> = {
@@ -78,6 +78,7 @@ export abstract class LitMaterial extends SchemaMaterial {
     this.uniforms.opacity.value = this.opacity;
     if (!this.isLit()) return;
     const lights = sceneLightsFor(scene, camera, renderer.info.render.frame);
-    updateLightUniforms(this.uniforms as never, lights, this.params.fixedLights as unknown as FixedLight[], camera, this.params.space as 'view' | 'world');
+    const set = lightSet(lights, this.params.fixedLights as unknown as FixedLight[], camera, this.params.space as 'view' | 'world');
+    updateLightUniforms(this.uniforms as never, set);
   }
 }

@@ -1,7 +1,9 @@
 import {
   Color,
+  Matrix3,
   Matrix4,
   Vector3,
+  Vector4,
   type AmbientLight,
   type Camera,
   type DirectionalLight,
@@ -12,40 +14,25 @@ import {
   type SpotLight,
 } from 'three';
 import { MAX_LIGHTS } from '../../params/lighting';
+import { packLights, type LightSet } from '../../reference/lighting/packLights';
+import type { Vec3 } from '../../reference/vec3';
 
 /** The uniforms src/glsl/lighting/sceneLights.glsl reads, with fixed-size arrays. */
 export function createLightUniforms() {
-  const fill = <T>(n: number, make: () => T): T[] => Array.from({ length: n }, make);
+  const fill = <T>(make: () => T): T[] => Array.from({ length: MAX_LIGHTS }, make);
   return {
     slAmbientLight: { value: new Color(0, 0, 0) },
-    slDirectionalLights: { value: fill(MAX_LIGHTS.directional, () => ({ direction: new Vector3(), color: new Color() })) },
-    slPointLights: { value: fill(MAX_LIGHTS.point, () => ({ position: new Vector3(), color: new Color(), distance: 0, decay: 2 })) },
-    slSpotLights: {
-      value: fill(MAX_LIGHTS.spot, () => ({
-        position: new Vector3(),
-        direction: new Vector3(),
-        color: new Color(),
-        distance: 0,
-        decay: 2,
-        coneCos: 1,
-        penumbraCos: 1,
-      })),
-    },
-    slHemisphereLights: { value: fill(MAX_LIGHTS.hemisphere, () => ({ direction: new Vector3(), skyColor: new Color(), groundColor: new Color() })) },
-    slDirectionalCount: { value: 0 },
-    slPointCount: { value: 0 },
-    slSpotCount: { value: 0 },
-    slHemisphereCount: { value: 0 },
+    slHemisphereGradient: { value: new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0) },
+    slLightPosition: { value: fill(() => new Vector4()) },
+    slLightColor: { value: fill(() => new Color()) },
+    slLightAxis: { value: fill(() => new Vector3()) },
+    slLightFalloff: { value: fill(() => new Vector4()) },
+    slLightCount: { value: 0 },
   };
 }
 export type LightUniforms = ReturnType<typeof createLightUniforms>;
 
-export const LIGHT_DEFINES = {
-  SL_MAX_DIRECTIONAL: MAX_LIGHTS.directional,
-  SL_MAX_POINT: MAX_LIGHTS.point,
-  SL_MAX_SPOT: MAX_LIGHTS.spot,
-  SL_MAX_HEMISPHERE: MAX_LIGHTS.hemisphere,
-};
+export const LIGHT_DEFINES = { SL_MAX_LIGHTS: MAX_LIGHTS };
 
 /** A validated fixed light (see FIXED_LIGHT_SCHEMA). */
 export interface FixedLight {
@@ -77,98 +64,72 @@ export function sceneLightsFor(scene: Object3D, camera: Camera, frame: number): 
   return lights;
 }
 
-const warned = new Set<string>();
-function warnOnce(kind: string, count: number): void {
-  if (warned.has(kind)) return;
-  warned.add(kind);
-  console.warn(`shading-lab: ${count} ${kind} lights in view; lit materials take at most ${MAX_LIGHTS[kind as keyof typeof MAX_LIGHTS]}, the rest are ignored.`);
-}
-
+let warned = false;
 const IDENTITY = new Matrix4();
 const _m = new Matrix4();
-const _v = new Vector3();
-const _c = new Color();
+const _a = new Vector3();
+const _b = new Vector3();
+const tuple = (v: Vector3): Vec3 => [v.x, v.y, v.z];
+const rgb = (c: Color, k: number): Vec3 => [c.r * k, c.g * k, c.b * k];
 
-/**
- * Writes the scene's lights and the material's fixed lights into the uniforms, in the
- * lighting space: 'view' (camera.matrixWorldInverse) or 'world'. Only values change,
- * never the program.
- */
-export function updateLightUniforms(u: LightUniforms, lights: readonly Light[], fixed: readonly FixedLight[], camera: Camera, space: 'view' | 'world'): void {
+/** three's lights and the material's fixed lights, by kind, in the lighting space. */
+export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[], camera: Camera, space: 'view' | 'world'): LightSet {
   const toSpace = space === 'view' ? camera.matrixWorldInverse : IDENTITY;
-  const ambient = u.slAmbientLight.value.setRGB(0, 0, 0);
-  let nd = 0;
-  let np = 0;
-  let ns = 0;
-  let nh = 0;
-  const over: Record<string, number> = {};
-  const count = (kind: keyof typeof MAX_LIGHTS, n: number): boolean => {
-    if (n < MAX_LIGHTS[kind]) return true;
-    over[kind] = (over[kind] ?? MAX_LIGHTS[kind]) + 1;
-    return false;
-  };
-
+  const set: LightSet = { ambient: [0, 0, 0], hemisphere: [], directional: [], point: [], spot: [] };
+  const position = (o: Object3D) => tuple(_a.setFromMatrixPosition(o.matrixWorld).applyMatrix4(toSpace));
+  // direction from `to` towards `from`, as three computes light directions
+  const direction = (from: Object3D, to: Object3D) => tuple(_a.setFromMatrixPosition(from.matrixWorld).sub(_b.setFromMatrixPosition(to.matrixWorld)).transformDirection(toSpace));
   for (const light of lights) {
-    const colour = _c.copy(light.color).multiplyScalar(light.intensity);
+    const color = rgb(light.color, light.intensity);
     if ((light as AmbientLight).isAmbientLight) {
-      ambient.add(colour);
+      set.ambient = [set.ambient[0] + color[0], set.ambient[1] + color[1], set.ambient[2] + color[2]];
     } else if ((light as HemisphereLight).isHemisphereLight) {
-      if (!count('hemisphere', nh)) continue;
-      const h = u.slHemisphereLights.value[nh++];
-      h.direction.setFromMatrixPosition(light.matrixWorld).transformDirection(toSpace);
-      h.skyColor.copy(colour);
-      h.groundColor.copy((light as HemisphereLight).groundColor).multiplyScalar(light.intensity);
+      const up = tuple(_a.setFromMatrixPosition(light.matrixWorld).transformDirection(toSpace));
+      set.hemisphere.push({ direction: up, skyColor: color, groundColor: rgb((light as HemisphereLight).groundColor, light.intensity) });
     } else if ((light as DirectionalLight).isDirectionalLight) {
-      if (!count('directional', nd)) continue;
-      const d = u.slDirectionalLights.value[nd++];
-      const target = (light as DirectionalLight).target;
-      d.direction.setFromMatrixPosition(light.matrixWorld).sub(_v.setFromMatrixPosition(target.matrixWorld)).transformDirection(toSpace);
-      d.color.copy(colour);
+      set.directional.push({ direction: direction(light, (light as DirectionalLight).target), color });
     } else if ((light as SpotLight).isSpotLight) {
-      if (!count('spot', ns)) continue;
-      const spot = light as SpotLight;
-      const s = u.slSpotLights.value[ns++];
-      s.position.setFromMatrixPosition(spot.matrixWorld);
-      s.direction.copy(s.position).sub(_v.setFromMatrixPosition(spot.target.matrixWorld)).transformDirection(toSpace);
-      s.position.applyMatrix4(toSpace);
-      s.color.copy(colour);
-      s.distance = spot.distance;
-      s.decay = spot.decay;
-      s.coneCos = Math.cos(spot.angle);
-      s.penumbraCos = Math.cos(spot.angle * (1 - spot.penumbra));
+      const s = light as SpotLight;
+      set.spot.push({
+        position: position(s),
+        direction: direction(s, s.target),
+        color,
+        distance: s.distance,
+        decay: s.decay,
+        coneCos: Math.cos(s.angle),
+        penumbraCos: Math.cos(s.angle * (1 - s.penumbra)),
+      });
     } else if ((light as PointLight).isPointLight) {
-      if (!count('point', np)) continue;
-      const point = light as PointLight;
-      const p = u.slPointLights.value[np++];
-      p.position.setFromMatrixPosition(point.matrixWorld).applyMatrix4(toSpace);
-      p.color.copy(colour);
-      p.distance = point.distance;
-      p.decay = point.decay;
+      const p = light as PointLight;
+      set.point.push({ position: position(p), color, distance: p.distance, decay: p.decay });
     }
   }
-
   for (const f of fixed) {
-    // A fixed light's frame and the lighting space may differ: view → world through the camera.
+    // A fixed light's frame and the lighting space may differ: view ↔ world through the camera.
     const frameToSpace = f.frame === space ? IDENTITY : f.frame === 'view' ? _m.copy(camera.matrixWorld) : _m.copy(camera.matrixWorldInverse);
-    const colour = _c.copy(f.color).multiplyScalar(f.intensity);
-    if (f.type === 'directional') {
-      if (!count('directional', nd)) continue;
-      const d = u.slDirectionalLights.value[nd++];
-      d.direction.copy(f.direction).transformDirection(frameToSpace);
-      d.color.copy(colour);
-    } else {
-      if (!count('point', np)) continue;
-      const p = u.slPointLights.value[np++];
-      p.position.copy(f.position).applyMatrix4(frameToSpace);
-      p.color.copy(colour);
-      p.distance = f.distance;
-      p.decay = f.decay;
-    }
+    const color = rgb(f.color, f.intensity);
+    if (f.type === 'directional') set.directional.push({ direction: tuple(_a.copy(f.direction).transformDirection(frameToSpace)), color });
+    else set.point.push({ position: tuple(_a.copy(f.position).applyMatrix4(frameToSpace)), color, distance: f.distance, decay: f.decay });
   }
+  return set;
+}
 
-  for (const [kind, n] of Object.entries(over)) warnOnce(kind, n);
-  u.slDirectionalCount.value = nd;
-  u.slPointCount.value = np;
-  u.slSpotCount.value = ns;
-  u.slHemisphereCount.value = nh;
+/** Writes the lights into the uniforms. Only values change, never the program. */
+export function updateLightUniforms(u: LightUniforms, set: LightSet): void {
+  const packed = packLights(set);
+  if (packed.lights.length > MAX_LIGHTS && !warned) {
+    warned = true;
+    console.warn(`shading-lab: ${packed.lights.length} directional/point/spot lights in view; lit materials take at most ${MAX_LIGHTS}, the rest are ignored.`);
+  }
+  u.slAmbientLight.value.setRGB(...packed.ambient);
+  u.slHemisphereGradient.value.fromArray(packed.hemisphereGradient);
+  const n = Math.min(packed.lights.length, MAX_LIGHTS);
+  for (let i = 0; i < n; i++) {
+    const L = packed.lights[i];
+    u.slLightPosition.value[i].fromArray(L.position);
+    u.slLightColor.value[i].setRGB(...L.color);
+    u.slLightAxis.value[i].fromArray(L.axis);
+    u.slLightFalloff.value[i].fromArray(L.falloff);
+  }
+  u.slLightCount.value = n;
 }

@@ -4,12 +4,13 @@ import blinnSpecular from '../../glsl/lighting/blinnSpecular.glsl?raw';
 import distanceAttenuation from '../../glsl/lighting/distanceAttenuation.glsl?raw';
 import spotAttenuation from '../../glsl/lighting/spotAttenuation.glsl?raw';
 import hemisphereIrradiance from '../../glsl/lighting/hemisphereIrradiance.glsl?raw';
+import hemisphereAmbient from '../../glsl/lighting/hemisphereAmbient.glsl?raw';
 import eyeVector from '../../glsl/lighting/eyeVector.glsl?raw';
 import phongModel from '../../glsl/lighting/phongModel.glsl?raw';
 import sceneLights from '../../glsl/lighting/sceneLights.glsl?raw';
 
 /** The lighting function library, in dependency order. */
-export const LIGHTING_GLSL = [lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereIrradiance, eyeVector, phongModel, sceneLights].join('\n');
+export const LIGHTING_GLSL = [lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereIrradiance, hemisphereAmbient, eyeVector, phongModel, sceneLights].join('\n');
 
 /**
  * What a material adds to the shared lit shader: its surface colour.

@@ -4,7 +4,7 @@
 import { Color, Vector3, Vector4, type HemisphereLight, type PointLight, type SpotLight } from 'three';
 import { PHONG_MODEL_SCHEMA } from '../../../src/params/lighting';
 import { validateOptions } from '../../../src/params/schema';
-import { phongColor, phongSceneLights, type PhongOptions, type PhongSurface, type SceneLightsData } from '../../../src/reference/lighting/index';
+import { packLights, phongColor, phongSceneLights, type LightSet, type PackedLights, type PhongOptions, type PhongSurface } from '../../../src/reference/lighting/index';
 import { srgbToLinear, toSRGB8 } from '../../../src/reference/output';
 import { add, dot, mul, normalize, scale, sub, type Vec3 } from '../../../src/reference/vec3';
 import { makeCamera, makeGeometry, makeLight, TEXTURE_SIZE, textureData, type LightingSceneSpec } from '../../shared/lightingScene';
@@ -34,9 +34,9 @@ function materialOf(spec: LightingSceneSpec) {
 }
 
 /** Every visible light of the spec, plus the material's fixed lights, in world space. */
-export function worldLights(spec: LightingSceneSpec): SceneLightsData {
+export function worldLights(spec: LightingSceneSpec): PackedLights {
   const camera = makeCamera(spec);
-  const out: SceneLightsData = { ambient: [0, 0, 0], directional: [], point: [], spot: [], hemisphere: [] };
+  const out: LightSet = { ambient: [0, 0, 0], directional: [], point: [], spot: [], hemisphere: [] };
   for (const s of spec.lights) {
     if (s.visible === false) continue;
     const light = makeLight(s);
@@ -86,7 +86,7 @@ export function worldLights(spec: LightingSceneSpec): SceneLightsData {
       out.point.push({ position: v3(p), color, distance: f.distance as number, decay: f.decay as number });
     }
   }
-  return out;
+  return packLights(out);
 }
 
 /** Bilinear sample of the test texture (sRGB decoded per texel, as the hardware does), u repeating, v clamped. */

@@ -1,0 +1,61 @@
+import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, WebGLRenderer, type Material } from 'three';
+import { PhongModelMaterial } from '../../../src/materials/PhongModelMaterial';
+
+let renderer: WebGLRenderer | null = null;
+function rendererOf(size: number): WebGLRenderer {
+  if (!renderer) {
+    const canvas = document.createElement('canvas');
+    document.body.appendChild(canvas);
+    renderer = new WebGLRenderer({ canvas, antialias: false });
+  }
+  renderer.setPixelRatio(1);
+  renderer.setSize(size, size, false);
+  return renderer;
+}
+
+export interface LightingBenchArgs {
+  material: 'fragment' | 'vertex' | 'MeshPhongMaterial';
+  lights: number;
+  frames: number;
+  size: number;
+}
+
+/**
+ * ms per frame for a sphere filling most of the viewport under `lights` point lights.
+ * Each frame ends with a 1-pixel readPixels, so the time includes the GPU's work.
+ */
+export function lightingFrameTimes(a: LightingBenchArgs): number[] {
+  const r = rendererOf(a.size);
+  const gl = r.getContext();
+  const scene = new Scene();
+  scene.background = new Color(0x000000);
+  for (let i = 0; i < a.lights; i++) {
+    const l = new PointLight(new Color().setHSL(i / a.lights, 0.7, 0.6), 2, 0, 1);
+    const t = (i / a.lights) * Math.PI * 2;
+    l.position.set(Math.cos(t) * 3, Math.sin(t * 3) * 1.5, Math.sin(t) * 3 + 1);
+    scene.add(l);
+  }
+  const material: Material =
+    a.material === 'MeshPhongMaterial'
+      ? new MeshPhongMaterial({ color: 0xc8743a, specular: 0xffffff, shininess: 40 })
+      : new PhongModelMaterial({ diffuse: 0xc8743a, specular: 0xffffff, shininess: 40, shading: a.material });
+  const geometry = new SphereGeometry(1, 64, 32);
+  scene.add(new Mesh(geometry, material));
+  const camera = new PerspectiveCamera(45, 1, 0.1, 20);
+  camera.position.set(0, 0, 2.7); // the sphere spans about 85% of the height
+  const pixel = new Uint8Array(4);
+  const frame = () => {
+    r.render(scene, camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+  };
+  for (let i = 0; i < 3; i++) frame(); // compile and warm up
+  const times: number[] = [];
+  for (let i = 0; i < a.frames; i++) {
+    const t0 = performance.now();
+    frame();
+    times.push(performance.now() - t0);
+  }
+  geometry.dispose();
+  material.dispose();
+  return times;
+}
