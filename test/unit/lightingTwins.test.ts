@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, spotAttenuation } from '../../src/reference/lighting/index';
+import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation } from '../../src/reference/lighting/index';
 import { normalize, type Vec3 } from '../../src/reference/vec3';
 
 const n: Vec3 = [0, 0, 1];
@@ -58,8 +58,9 @@ describe('lighting twins', () => {
 
   it('the model: the surface colour scales diffuse and ambient, not emissive or specular', () => {
     const s = { emissive: [0.1, 0, 0] as Vec3, ambient: [0.5, 0.5, 0.5] as Vec3, diffuse: [1, 1, 1] as Vec3, specular: [1, 1, 1] as Vec3, shininess: 10 };
-    const t = phongLight({ scaled: [0.2, 0.2, 0.2], add: s.emissive }, s, n, [0, 0, 1], [0, 0, 1], [1, 1, 1], { specularModel: 'blinn', twoSided: false });
-    // scaled = ambient 0.2 + diffuse 1; add = emissive + specular 1
+    const sums = phongLight({ ambient: [0.4, 0.4, 0.4], diffuse: [0, 0, 0], specular: [0, 0, 0] }, n, [0, 0, 1], [0, 0, 1], [1, 1, 1], s.shininess, { specularModel: 'blinn', twoSided: false });
+    const t = phongTerms(s, sums);
+    // scaled = ambient 0.5·0.4 + diffuse 1; add = emissive + specular 1
     expect(phongColor(t, [0, 0, 0])).toEqual([1.1, 1, 1]);
     expect(phongColor(t, [1, 0, 0])[0]).toBeCloseTo(2.3);
   });
@@ -67,8 +68,9 @@ describe('lighting twins', () => {
   it('two-sided turns the normal towards the light for diffuse and specular', () => {
     const s = { emissive: [0, 0, 0] as Vec3, ambient: [0, 0, 0] as Vec3, diffuse: [1, 1, 1] as Vec3, specular: [1, 1, 1] as Vec3, shininess: 10 };
     const behind: Vec3 = [0, 0, -1];
-    const one = phongLight({ scaled: [0, 0, 0], add: [0, 0, 0] }, s, n, behind, behind, [1, 1, 1], { specularModel: 'phong', twoSided: false });
-    const two = phongLight({ scaled: [0, 0, 0], add: [0, 0, 0] }, s, n, behind, behind, [1, 1, 1], { specularModel: 'phong', twoSided: true });
+    const none = { ambient: [0, 0, 0] as Vec3, diffuse: [0, 0, 0] as Vec3, specular: [0, 0, 0] as Vec3 };
+    const one = phongTerms(s, phongLight(none, n, behind, behind, [1, 1, 1], s.shininess, { specularModel: 'phong', twoSided: false }));
+    const two = phongTerms(s, phongLight(none, n, behind, behind, [1, 1, 1], s.shininess, { specularModel: 'phong', twoSided: true }));
     expect(phongColor(one, [1, 1, 1])).toEqual([0, 0, 0]);
     expect(phongColor(two, [1, 1, 1])[0]).toBeCloseTo(2);
   });

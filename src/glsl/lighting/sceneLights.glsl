@@ -18,7 +18,7 @@ uniform int slLightCount;
 
 // The whole model at point p with unit normal n and unit eye vector e.
 PhongTerms phongSceneLights(PhongSurface s, vec3 p, vec3 n, vec3 e) {
-  PhongTerms t = phongBegin(s, hemisphereAmbient(n, slAmbientLight, slHemisphereGradient));
+  LightSums sums = LightSums(hemisphereAmbient(n, slAmbientLight, slHemisphereGradient), vec3(0.0), vec3(0.0));
   for (int i = 0; i < slLightCount; i++) {
     vec4 position = slLightPosition[i];
     vec4 falloff = slLightFalloff[i];
@@ -26,7 +26,7 @@ PhongTerms phongSceneLights(PhongSurface s, vec3 p, vec3 n, vec3 e) {
     float d = length(toLight);
     vec3 l = toLight / d;
     float k = distanceAttenuation(d, falloff.x, falloff.y) * spotAttenuation(falloff.z, falloff.w, dot(l, slLightAxis[i]));
-    phongLight(t, s, n, l, e, slLightColor[i] * k);
+    phongLight(sums, n, l, e, slLightColor[i] * k, s.shininess);
   }
-  return t;
+  return phongTerms(s, sums);
 }

@@ -11,6 +11,11 @@ export interface PhongSurface {
   specular: Vec3;
   shininess: number;
 }
+export interface LightSums {
+  ambient: Vec3;
+  diffuse: Vec3;
+  specular: Vec3;
+}
 export interface PhongTerms {
   scaled: Vec3;
   add: Vec3;
@@ -20,17 +25,21 @@ export interface PhongOptions {
   twoSided: boolean;
 }
 
-export const phongBegin = (s: PhongSurface, ambientLight: Vec3): PhongTerms => ({ scaled: mul(s.ambient, ambientLight), add: s.emissive });
-
 export const specularTerm = (n: Vec3, l: Vec3, e: Vec3, p: number, model: PhongOptions['specularModel']): number =>
   model === 'phong' ? phongSpecular(n, l, e, p) : blinnSpecular(n, l, e, p);
 
-export function phongLight(t: PhongTerms, s: PhongSurface, n: Vec3, l: Vec3, e: Vec3, cl: Vec3, o: PhongOptions): PhongTerms {
+export function phongLight(sums: LightSums, n: Vec3, l: Vec3, e: Vec3, cl: Vec3, p: number, o: PhongOptions): LightSums {
   const nn = o.twoSided ? faceforward(n, scale(l, -1), n) : n;
   return {
-    scaled: add(t.scaled, mul(scale(cl, lambert(nn, l)), s.diffuse)),
-    add: add(t.add, mul(scale(cl, specularTerm(nn, l, e, s.shininess, o.specularModel)), s.specular)),
+    ambient: sums.ambient,
+    diffuse: add(sums.diffuse, scale(cl, lambert(nn, l))),
+    specular: add(sums.specular, scale(cl, specularTerm(nn, l, e, p, o.specularModel))),
   };
 }
+
+export const phongTerms = (s: PhongSurface, sums: LightSums): PhongTerms => ({
+  scaled: add(mul(s.ambient, sums.ambient), mul(s.diffuse, sums.diffuse)),
+  add: add(s.emissive, mul(s.specular, sums.specular)),
+});
 
 export const phongColor = (t: PhongTerms, surface: Vec3): Vec3 => add(t.add, mul(t.scaled, surface));

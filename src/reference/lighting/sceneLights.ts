@@ -2,12 +2,12 @@ import { dot, length, scale, sub, type Vec3 } from '../vec3';
 import { distanceAttenuation } from './distanceAttenuation';
 import { hemisphereAmbient } from './hemisphereAmbient';
 import type { PackedLights } from './packLights';
-import { phongBegin, phongLight, type PhongOptions, type PhongSurface, type PhongTerms } from './phongModel';
+import { phongLight, phongTerms, type LightSums, type PhongOptions, type PhongSurface, type PhongTerms } from './phongModel';
 import { spotAttenuation } from './spotAttenuation';
 
 /** Twin of src/glsl/lighting/sceneLights.glsl. */
 export function phongSceneLights(s: PhongSurface, lights: PackedLights, p: Vec3, n: Vec3, e: Vec3, o: PhongOptions): PhongTerms {
-  let t = phongBegin(s, hemisphereAmbient(n, lights.ambient, lights.hemisphereGradient));
+  let sums: LightSums = { ambient: hemisphereAmbient(n, lights.ambient, lights.hemisphereGradient), diffuse: [0, 0, 0], specular: [0, 0, 0] };
   for (const L of lights.lights) {
     const [x, y, z, w] = L.position;
     const toLight = sub([x, y, z], scale(p, w));
@@ -15,7 +15,7 @@ export function phongSceneLights(s: PhongSurface, lights: PackedLights, p: Vec3,
     const l = scale(toLight, 1 / d);
     const [cutoff, decay, coneCos, penumbraCos] = L.falloff;
     const k = distanceAttenuation(d, cutoff, decay) * spotAttenuation(coneCos, penumbraCos, dot(l, L.axis));
-    t = phongLight(t, s, n, l, e, scale(L.color, k), o);
+    sums = phongLight(sums, n, l, e, scale(L.color, k), s.shininess, o);
   }
-  return t;
+  return phongTerms(s, sums);
 }
