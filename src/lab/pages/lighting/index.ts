@@ -1,4 +1,4 @@
-import { Color, DirectionalLight, Mesh, type BufferGeometry, type Material, MeshPhongMaterial, PerspectiveCamera, Scene, Vector3 } from 'three';
+import { Color, DirectionalLight, DoubleSide, Mesh, type BufferGeometry, type Material, MeshPhongMaterial, PerspectiveCamera, Scene, Vector3 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
 import { PHONG_MODEL_SCHEMA } from '../../../params/lighting';
@@ -54,9 +54,10 @@ function mount(given: PageContext): () => void {
 
   const texture = probeTexture();
   const ours = new PhongModelMaterial();
+  const alt = new PhongModelMaterial(); // the right half when comparing two of our own settings
   const theirs = new MeshPhongMaterial();
   // three names a program after its material's name: that is how the overlay counts them.
-  ours.name = 'PhongModelMaterial';
+  ours.name = alt.name = 'PhongModelMaterial';
   theirs.name = 'MeshPhongMaterial';
   const mesh = new Mesh<BufferGeometry, Material>(probeGeometry("sphere", 64), ours);
   scene.add(mesh);
@@ -75,7 +76,15 @@ function mount(given: PageContext): () => void {
   let geometryKey = '';
   const apply = () => {
     const p = page.values;
-    ours.setOptions(materialOptions());
+    const options = materialOptions();
+    ours.setOptions(options);
+    alt.setOptions({
+      ...options,
+      shading: p.compare === 'other shading' ? (options.shading === 'vertex' ? 'fragment' : 'vertex') : options.shading,
+      specularModel: p.compare === 'other specular model' ? (options.specularModel === 'phong' ? 'blinn' : 'phong') : options.specularModel,
+    });
+    // The plane shows both faces, so that without twoSided its back is dark, not gone.
+    if (p.probe === 'plane') ours.side = alt.side = DoubleSide;
     const m = mat.values;
     theirs.color.copy(m.diffuse as Color);
     theirs.emissive.copy(m.emissive as Color);
@@ -95,7 +104,8 @@ function mount(given: PageContext): () => void {
     }
     lights.apply(p);
     split.setEnabled(p.compare !== 'off');
-    split.setLabels('PhongModelMaterial (shading-lab)', `MeshPhongMaterial (three.js)${p.piCompensate ? ', lights × π' : ''}`);
+    const describe = (o: PhongModelMaterial) => `PhongModelMaterial — ${o.shading}, ${o.specularModel}`;
+    split.setLabels(describe(ours), p.compare === 'MeshPhongMaterial' ? `MeshPhongMaterial (three.js)${p.piCompensate ? ', lights × π' : ''}` : describe(alt));
   };
   apply();
 
@@ -130,6 +140,12 @@ function mount(given: PageContext): () => void {
       r,
       () => r.render(scene, camera),
       () => {
+        if (page.values.compare !== 'MeshPhongMaterial') {
+          mesh.material = alt;
+          r.render(scene, camera);
+          mesh.material = ours;
+          return;
+        }
         // three's half: its material, and its lights × π when compensating (three divides by π).
         const scaleBy = page.values.piCompensate ? Math.PI : 1;
         const all = lights.all();
@@ -154,6 +170,7 @@ function mount(given: PageContext): () => void {
     orbit.dispose();
     split.dispose();
     ours.dispose();
+    alt.dispose();
     theirs.dispose();
     texture.dispose();
     mesh.geometry.dispose();

@@ -23,8 +23,8 @@ export const presets: Preset[] = [
   {
     id: 'blinn-specular',
     title: 'Specular: Blinn-Phong (n·h)^p',
-    description: 'The half-vector form: for the same p its highlight is wider than Phong’s (about 4× the exponent matches).',
-    state: { 'm.specularModel': 'blinn', 'm.specular': 'ffffff', 'm.shininess': '20', 'm.diffuse': '6b2f2f' },
+    description: 'The half-vector form: for the same p its highlight is wider than Phong’s (about 4× the exponent matches). Right: Phong.',
+    state: { 'm.specularModel': 'blinn', 'm.specular': 'ffffff', 'm.shininess': '20', 'm.diffuse': '6b2f2f', compare: 'other specular model' },
   },
   {
     id: 'full-model',
@@ -41,14 +41,14 @@ export const presets: Preset[] = [
   {
     id: 'gouraud',
     title: 'Per-vertex (Gouraud) shading',
-    description: 'The model at the vertices, colours interpolated: on a coarse sphere the highlight smears into the facets. Switch shading to fragment.',
-    state: { 'm.shading': 'vertex', segments: '12', 'm.specular': 'ffffff', 'm.shininess': '60', compare: 'off' },
+    description: 'The model at the vertices, colours interpolated: on a coarse sphere the highlight smears into the facets. The right half shades the same mesh per fragment.',
+    state: { 'm.shading': 'vertex', segments: '12', 'm.specular': 'ffffff', 'm.shininess': '30', 'dir.x': '1.5', 'dir.y': '2', 'dir.z': '5', compare: 'other shading' },
   },
   {
     id: 'per-fragment',
     title: 'Per-fragment shading',
-    description: 'Normals interpolated, the model per pixel: the same coarse sphere keeps a round highlight.',
-    state: { 'm.shading': 'fragment', segments: '12', 'm.specular': 'ffffff', 'm.shininess': '60', compare: 'off' },
+    description: 'Normals interpolated, the model per pixel: the same coarse sphere keeps a round highlight (right: per vertex).',
+    state: { 'm.shading': 'fragment', segments: '12', 'm.specular': 'ffffff', 'm.shininess': '30', 'dir.x': '1.5', 'dir.y': '2', 'dir.z': '5', compare: 'other shading' },
   },
   {
     id: 'z-axis-camera',
@@ -77,8 +77,8 @@ export const presets: Preset[] = [
   {
     id: 'two-sided',
     title: 'Two-sided lighting',
-    description: 'A plane seen from behind: abs(n·l) lights the back face; turn twoSided off and it goes dark (clamp).',
-    state: { probe: 'plane', 'm.twoSided': 'true', compare: 'off' },
+    description: 'A plane seen from behind, a point light on our side: abs(n·l) lights the back face; turn twoSided off and it goes dark (the clamp).',
+    state: { probe: 'plane', 'm.twoSided': 'true', compare: 'off', 'point.on': 'true', 'point.x': '-0.6', 'point.y': '0.5', 'point.z': '-1.6', 'point.intensity': '1.5' },
   },
   {
     id: 'vertex-colors',

@@ -26,7 +26,13 @@ export const LIGHTING_PAGE_SCHEMA = {
     group: 'Probe',
     doc: "A light owned by the material, as the lecture's const vec3 lightDir: along the camera's Z or Y axis, or the world's Y axis.",
   },
-  compare: { type: 'enum', values: ['MeshPhongMaterial', 'off'], default: 'MeshPhongMaterial', group: 'Compare', doc: "Right half: three's own MeshPhongMaterial under the same lights." },
+  compare: {
+    type: 'enum',
+    values: ['MeshPhongMaterial', 'other shading', 'other specular model', 'off'],
+    default: 'MeshPhongMaterial',
+    group: 'Compare',
+    doc: "Right half: three's own MeshPhongMaterial under the same lights, or ours with the other shading (vertex/fragment) or the other specular model (Blinn/Phong).",
+  },
   piCompensate: {
     type: 'boolean',
     default: true,
