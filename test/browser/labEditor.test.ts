@@ -1,0 +1,58 @@
+import { PNG } from 'pngjs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openLab } from './harness/page';
+
+type Lab = Awaited<ReturnType<typeof openLab>>;
+let lab: Lab;
+beforeAll(async () => {
+  lab = await openLab('#/editor');
+});
+afterAll(async () => lab?.close());
+
+const shot = async () => {
+  await lab.page.waitForTimeout(500);
+  return PNG.sync.read(await lab.page.locator('.editor-view canvas').screenshot());
+};
+const meanDiff = (a: PNG, b: PNG) => {
+  let s = 0;
+  for (let i = 0; i < a.data.length; i += 4) for (let c = 0; c < 3; c++) s += Math.abs(a.data[i + c] - b.data[i + c]);
+  return s / ((a.data.length / 4) * 3);
+};
+const edit = async (from: string, to: string) => {
+  const code = lab.page.locator('.editor-code textarea');
+  const text = await code.inputValue();
+  expect(text).toContain(from);
+  await code.fill(text.replace(from, to));
+  await code.press('Control+Enter');
+};
+
+describe('the Shader editor page', () => {
+  it('shows the material’s GLSL with its functions listed', async () => {
+    const text = await lab.page.locator('.editor-code textarea').inputValue();
+    expect(text).toContain('float blinnSpecular(');
+    const options = await lab.page.locator('.editor-toolbar select option').allTextContents();
+    expect(options).toEqual(expect.arrayContaining(['lambert', 'blinnSpecular', 'phongSceneLights']));
+  });
+
+  it('an edit compiles and changes the picture: no highlight without blinnSpecular', async () => {
+    const before = await shot();
+    await edit('return lit * pow(max(dot(n, h), 1e-8), p);', 'return 0.0;');
+    const after = await shot();
+    expect(meanDiff(before, after)).toBeGreaterThan(1);
+    expect(await lab.page.locator('.editor-log').textContent()).toMatch(/Compiled/);
+  });
+
+  it('a shader that does not compile is reported with its line, and the last good one keeps rendering', async () => {
+    const good = await shot();
+    await edit('float lambert(vec3 n, vec3 l) {', 'float lambert(vec3 n, vec3 l) {\n  undefinedThing;');
+    await lab.page.waitForTimeout(600);
+    const logText = (await lab.page.locator('.editor-log').textContent()) ?? '';
+    expect(logText).toMatch(/Did not compile/);
+    expect(logText).toMatch(/line \d+: .*undefinedThing/);
+    // Its line number is a line of the edited text.
+    const line = Number(/line (\d+):/.exec(logText)![1]);
+    expect((await lab.page.locator('.editor-code textarea').inputValue()).split('\n')[line - 1]).toContain('undefinedThing');
+    expect(await lab.page.locator('.lab-status').textContent()).toMatch(/did not compile/);
+    expect(meanDiff(good, await shot())).toBeLessThan(0.5);
+  });
+});
