@@ -12,7 +12,17 @@ export interface LabPage {
   description: string;
   /** The lecture's demos and other starting points; applying one remounts the page with its state. */
   presets?: Preset[];
+  /** The schemas behind the page's URL state, with their key prefixes: the CLI's flags come from these. */
+  schemas?: PageSchema[];
   mount(ctx: PageContext): () => void;
+}
+
+export interface PageSchema {
+  /** Names the options in error messages ('PhongModelMaterial', 'Lighting page'). */
+  owner: string;
+  /** URL key prefix, e.g. 'm.' for a material's options; '' for the page's own. */
+  prefix: string;
+  schema: import('../../params/schema').Schema;
 }
 
 export interface Preset {

@@ -188,5 +188,6 @@ export const page: LabPage = {
   title: 'Shader editor',
   order: 9,
   description: 'Edit the library’s GLSL live — every lighting function of the materials is here — and see the result at once.',
+  schemas: [{ owner: 'Shader editor', prefix: '', schema: EDITOR_SCHEMA }],
   mount,
 };

@@ -185,6 +185,10 @@ export const page: LabPage = {
   description:
     'The classic local lighting model — emissive + ambient + diffuse + specular — on the sphere test probe, next to three.js’s MeshPhongMaterial under the same lights. Drag to orbit; drag the divider to compare.',
   presets,
+  schemas: [
+    { owner: 'Lighting page', prefix: '', schema: LIGHTING_PAGE_SCHEMA },
+    { owner: 'PhongModelMaterial', prefix: MATERIAL_PREFIX, schema: PHONG_MODEL_SCHEMA },
+  ],
   mount,
 };
 
