@@ -17,6 +17,7 @@ export type PhongModelOptions = Partial<{
   twoSided: boolean;
   vertexColors: boolean;
   map: Texture | null;
+  lightLoop: 'uniform' | 'unrolled';
   fixedLights: FixedLightInput[];
 }>;
 export type ColorInput = Color | string | number | [number, number, number];
@@ -63,6 +64,7 @@ export class PhongModelMaterial extends LitMaterial {
   declare shading: 'fragment' | 'vertex';
   declare space: 'view' | 'world';
   declare twoSided: boolean;
+  declare lightLoop: 'uniform' | 'unrolled';
   declare map: Texture | null;
   declare fixedLights: FixedLight[];
   // vertexColors is three's Material.vertexColors, routed through the schema.

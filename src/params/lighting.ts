@@ -69,6 +69,14 @@ export const LIGHTING_SCHEMA = {
     group: 'Model',
     doc: 'Light both faces (|n·l|, the normal turned towards each light); also renders back faces.',
   },
+  lightLoop: {
+    type: 'enum',
+    values: ['uniform', 'unrolled'],
+    default: 'uniform',
+    program: true,
+    group: 'Model',
+    doc: "'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — cheaper per pixel on CPU rasterizers, one program per light count.",
+  },
   fixedLights: {
     type: 'list',
     item: FIXED_LIGHT_SCHEMA,

@@ -159,6 +159,14 @@ describe('three.js lights never rebuild the program', () => {
     expect(counts['add five more point lights']).toBeGreaterThan(counts.start);
   });
 
+  it("lightLoop 'unrolled' trades that away on purpose: same pixels, one program per light count", async () => {
+    await expectMatchesReference(sphere([DIRECTIONAL, POINT, SPOT, { ...AMBIENT, intensity: 0.3 }], { lightLoop: 'unrolled' }));
+    const counts = await h.call<Record<string, number>>('programCountsUnderLightChanges', { spec: sphere([DIRECTIONAL, POINT], { lightLoop: 'unrolled' }), which: 'ours' });
+    expect(counts['add a point light']).toBeGreaterThan(counts.start);
+    // back to a count seen before: the cached program is reused
+    expect(counts['show it again']).toBe(counts['hide first light']);
+  });
+
   it('an option that needs another program does get one', async () => {
     const { before, after } = await h.call<{ before: number; after: number }>('programCountAfterModelChange', spec);
     expect(after).toBeGreaterThan(before);

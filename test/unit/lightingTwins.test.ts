@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation } from '../../src/reference/lighting/index';
-import { normalize, type Vec3 } from '../../src/reference/vec3';
+import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation, inverseCutoff, spotScaleOffset, NO_SPOT } from '../../src/reference/lighting/index';
+import { normalize, smoothstep, type Vec3 } from '../../src/reference/vec3';
 
 const n: Vec3 = [0, 0, 1];
 
@@ -34,18 +34,21 @@ describe('lighting twins', () => {
       return f;
     };
     for (const [d, c, k] of [[1, 0, 2], [2.5, 0, 1], [2, 3, 2], [3.5, 3, 2], [0.01, 0, 2], [4, 10, 0]]) {
-      expect(distanceAttenuation(d, c, k)).toBeCloseTo(three(d, c, k), 12);
+      expect(distanceAttenuation(d, inverseCutoff(c), k)).toBeCloseTo(three(d, c, k), 12);
     }
   });
 
-  it('spotAttenuation is 0 outside the cone, 1 inside the penumbra', () => {
+  it("spotAttenuation is three's smoothstep(coneCos, penumbraCos, cos), and 1 everywhere for a non-spot", () => {
     const cone = Math.cos(0.5);
     const inner = Math.cos(0.3);
-    expect(spotAttenuation(cone, inner, Math.cos(0.6))).toBe(0);
-    expect(spotAttenuation(cone, inner, Math.cos(0.2))).toBe(1);
-    const mid = spotAttenuation(cone, inner, Math.cos(0.4));
-    expect(mid).toBeGreaterThan(0);
-    expect(mid).toBeLessThan(1);
+    const [a, b] = spotScaleOffset(cone, inner);
+    for (const angle of [0.6, 0.5, 0.45, 0.4, 0.35, 0.3, 0.2]) {
+      const c = Math.cos(angle);
+      expect(spotAttenuation(c, a, b)).toBeCloseTo(smoothstep(cone, inner, c), 12);
+      expect(spotAttenuation(c, ...NO_SPOT)).toBe(1);
+    }
+    expect(spotAttenuation(Math.cos(0.6), a, b)).toBe(0);
+    expect(spotAttenuation(Math.cos(0.2), a, b)).toBe(1);
   });
 
   it('hemisphereIrradiance is sky straight up, ground straight down, the mean sideways', () => {

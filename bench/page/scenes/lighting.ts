@@ -14,7 +14,7 @@ function rendererOf(size: number): WebGLRenderer {
 }
 
 export interface LightingBenchArgs {
-  material: 'fragment' | 'vertex' | 'MeshPhongMaterial';
+  material: 'fragment' | 'vertex' | 'fragment, unrolled' | 'MeshPhongMaterial';
   lights: number;
   frames: number;
   size: number;
@@ -38,7 +38,13 @@ export function lightingFrameTimes(a: LightingBenchArgs): number[] {
   const material: Material =
     a.material === 'MeshPhongMaterial'
       ? new MeshPhongMaterial({ color: 0xc8743a, specular: 0xffffff, shininess: 40 })
-      : new PhongModelMaterial({ diffuse: 0xc8743a, specular: 0xffffff, shininess: 40, shading: a.material });
+      : new PhongModelMaterial({
+          diffuse: 0xc8743a,
+          specular: 0xffffff,
+          shininess: 40,
+          shading: a.material === 'vertex' ? 'vertex' : 'fragment',
+          lightLoop: a.material === 'fragment, unrolled' ? 'unrolled' : 'uniform',
+        });
   const geometry = new SphereGeometry(1, 64, 32);
   scene.add(new Mesh(geometry, material));
   const camera = new PerspectiveCamera(45, 1, 0.1, 20);

@@ -16,7 +16,9 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   shading: (v) => ['SL_VERTEX_SHADING', v === 'vertex'],
   space: (v) => ['SL_WORLD_SPACE', v === 'world'],
   twoSided: (v) => ['SL_TWO_SIDED', v === true],
+  lightLoop: (v) => ['SL_UNROLLED_LIGHTS', v === 'unrolled'],
 };
+const UNROLLED_COUNT = 'SL_UNROLLED_LIGHT_COUNT';
 
 /**
  * The shared base of every material that can be lit by the classic model
@@ -25,6 +27,9 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
  * colour to the subclass (SurfaceChunks).
  */
 export abstract class LitMaterial extends SchemaMaterial {
+  /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
+  declare private templates: { vertex: string; fragment: string; count: number };
+
   protected constructor(owner: string, schema: Schema, options: Record<string, unknown>) {
     super(owner, schema, options);
   }
@@ -50,8 +55,17 @@ export abstract class LitMaterial extends SchemaMaterial {
     };
     this.defines = { ...LIGHT_DEFINES };
     this.setDefine('SL_LIT', this.isLit());
-    this.vertexShader = litVertexShader(chunks);
-    this.fragmentShader = litFragmentShader(chunks);
+    this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
+    this.writeLightCount(0);
+  }
+
+  // three unrolls `for (int i = 0; i < N; i ++)` only for a literal N: write it into the source.
+  private writeLightCount(n: number): void {
+    if (n === this.templates.count) return;
+    this.templates.count = n;
+    this.vertexShader = this.templates.vertex.replaceAll(UNROLLED_COUNT, String(n));
+    this.fragmentShader = this.templates.fragment.replaceAll(UNROLLED_COUNT, String(n));
+    this.needsUpdate = true;
   }
 
   protected setDefine(name: string, on: boolean): void {
@@ -79,6 +93,7 @@ export abstract class LitMaterial extends SchemaMaterial {
     if (!this.isLit()) return;
     const lights = sceneLightsFor(scene, camera, renderer.info.render.frame);
     const set = lightSet(lights, this.params.fixedLights as unknown as FixedLight[], camera, this.params.space as 'view' | 'world');
-    updateLightUniforms(this.uniforms as never, set);
+    const count = updateLightUniforms(this.uniforms as never, set);
+    if (this.params.lightLoop === 'unrolled') this.writeLightCount(count);
   }
 }

@@ -114,8 +114,8 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
   return set;
 }
 
-/** Writes the lights into the uniforms. Only values change, never the program. */
-export function updateLightUniforms(u: LightUniforms, set: LightSet): void {
+/** Writes the lights into the uniforms (only values change, never the program); returns how many. */
+export function updateLightUniforms(u: LightUniforms, set: LightSet): number {
   const packed = packLights(set);
   if (packed.lights.length > MAX_LIGHTS && !warned) {
     warned = true;
@@ -132,4 +132,5 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet): void {
     u.slLightFalloff.value[i].fromArray(L.falloff);
   }
   u.slLightCount.value = n;
+  return n;
 }

@@ -1,9 +1,12 @@
 import { clamp } from '../vec3';
 
-/** Twin of src/glsl/lighting/distanceAttenuation.glsl (three.js getDistanceAttenuation). */
-export function distanceAttenuation(d: number, cutoff: number, decay: number): number {
+/** Twin of src/glsl/lighting/distanceAttenuation.glsl (three.js getDistanceAttenuation, given 1/cutoff). */
+export function distanceAttenuation(d: number, invCutoff: number, decay: number): number {
   const falloff = 1 / Math.max(Math.pow(d, decay), 0.01);
-  const r = (d / Math.max(cutoff, 1e-20)) ** 2;
+  const r = (d * invCutoff) ** 2;
   const x = clamp(1 - r * r, 0, 1);
-  return falloff * (cutoff > 0 ? x * x : 1);
+  return falloff * x * x;
 }
+
+/** 1/cutoff as distanceAttenuation takes it: 0 for three's "distance 0 = no cut-off". */
+export const inverseCutoff = (distance: number): number => (distance > 0 ? 1 / distance : 0);

@@ -1,5 +1,7 @@
 import { add, normalize, scale, sub, type Vec3 } from '../vec3';
+import { inverseCutoff } from './distanceAttenuation';
 import type { Mat3 } from './hemisphereAmbient';
+import { NO_SPOT, spotScaleOffset } from './spotAttenuation';
 
 /** Lights by kind, as three.js has them, already in the lighting space. Colours include intensity. */
 export interface LightSet {
@@ -15,6 +17,7 @@ export interface PackedLight {
   position: readonly [number, number, number, number];
   color: Vec3;
   axis: Vec3;
+  /** (1/cut-off or 0, decay, spot scale, spot offset): see sceneLights.glsl. */
   falloff: readonly [number, number, number, number];
 }
 
@@ -24,9 +27,6 @@ export interface PackedLights {
   hemisphereGradient: Mat3;
   lights: PackedLight[];
 }
-
-// A cone that passes every direction: smoothstep(-2, -1, cos) = 1 for any cos in [-1, 1].
-const NO_CONE = [-2, -1] as const;
 
 /** Folds ambient and hemisphere lights into base + gradient·n and packs the rest into one list. */
 export function packLights(set: LightSet): PackedLights {
@@ -40,9 +40,14 @@ export function packLights(set: LightSet): PackedLights {
     for (let j = 0; j < 3; j++) for (let i = 0; i < 3; i++) g[j * 3 + i] += half[i] * up[j];
   }
   const lights: PackedLight[] = [
-    ...set.directional.map((d) => ({ position: [...normalize(d.direction), 0] as const, color: d.color, axis: [0, 0, 1] as Vec3, falloff: [0, 0, ...NO_CONE] as const })),
-    ...set.point.map((p) => ({ position: [...p.position, 1] as const, color: p.color, axis: [0, 0, 1] as Vec3, falloff: [p.distance, p.decay, ...NO_CONE] as const })),
-    ...set.spot.map((s) => ({ position: [...s.position, 1] as const, color: s.color, axis: normalize(s.direction), falloff: [s.distance, s.decay, s.coneCos, s.penumbraCos] as const })),
+    ...set.directional.map((d) => ({ position: [...normalize(d.direction), 0] as const, color: d.color, axis: [0, 0, 1] as Vec3, falloff: [0, 0, ...NO_SPOT] as const })),
+    ...set.point.map((p) => ({ position: [...p.position, 1] as const, color: p.color, axis: [0, 0, 1] as Vec3, falloff: [inverseCutoff(p.distance), p.decay, ...NO_SPOT] as const })),
+    ...set.spot.map((s) => ({
+      position: [...s.position, 1] as const,
+      color: s.color,
+      axis: normalize(s.direction),
+      falloff: [inverseCutoff(s.distance), s.decay, ...spotScaleOffset(s.coneCos, s.penumbraCos)] as const,
+    })),
   ];
   return { ambient, hemisphereGradient: g, lights };
 }

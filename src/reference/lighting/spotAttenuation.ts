@@ -1,5 +1,19 @@
-import { smoothstep } from '../vec3';
+import { clamp } from '../vec3';
 
-/** Twin of src/glsl/lighting/spotAttenuation.glsl */
-export const spotAttenuation = (coneCos: number, penumbraCos: number, angleCos: number): number =>
-  smoothstep(coneCos, penumbraCos, angleCos);
+/** Twin of src/glsl/lighting/spotAttenuation.glsl: smoothstep with the division done beforehand. */
+export function spotAttenuation(angleCos: number, scale: number, offset: number): number {
+  const t = clamp(angleCos * scale + offset, 0, 1);
+  return t * t * (3 - 2 * t);
+}
+
+/**
+ * scale and offset for three's cone smoothstep(coneCos, penumbraCos, ·). A penumbra of 0
+ * (equal edges, where GLSL's smoothstep is undefined) becomes a hard edge.
+ */
+export function spotScaleOffset(coneCos: number, penumbraCos: number): [number, number] {
+  const scale = 1 / Math.max(penumbraCos - coneCos, 1e-6);
+  return [scale, -coneCos * scale];
+}
+
+/** Parameters that let every direction through: for lights that are not spots. */
+export const NO_SPOT: readonly [number, number] = [0, 1];
