@@ -110,3 +110,19 @@ describe("the user's image file (textureFromFile)", () => {
     expect(r.error).toMatch(/^broken\.png: the browser could not decode it/);
   });
 });
+
+describe('the natural photograph (loadPhoto)', () => {
+  it('decodes the bundled CC0 panorama into a 512×256 sRGB texture with mip-maps, whose last level is its mean', async () => {
+    const r = await h.call<{ width: number; height: number; colorSpace: string; mips: boolean; mean: EncodedPixels; full: EncodedPixels }>('texturePhoto');
+    expect([r.width, r.height, r.colorSpace, r.mips]).toEqual([512, 256, 'srgb', true]);
+    const mean = decodePixels(r.mean);
+    const full = decodePixels(r.full);
+    // The 1×1 level is uniform; the photo itself is not (a real image, not a flat colour).
+    const px = (p: typeof mean, k: number) => [p.data[k * 4], p.data[k * 4 + 1], p.data[k * 4 + 2]];
+    for (let k = 1; k < 64; k++) expect(px(mean, k)).toEqual(px(mean, 0));
+    const colours = new Set<string>();
+    for (let k = 0; k < 64 * 64; k++) colours.add(px(full, k).join());
+    expect(colours.size).toBeGreaterThan(500);
+    expect(px(mean, 0).every((c) => c > 20 && c < 235)).toBe(true);
+  });
+});

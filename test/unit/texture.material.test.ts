@@ -23,7 +23,7 @@ describe('TextureMaterial options', () => {
   it('has the defaults of its schema, unlit', () => {
     const m = new TextureMaterial();
     for (const [name, spec] of Object.entries(TEXTURE_SCHEMA)) {
-      if (spec.type === 'color' || spec.type === 'list' || spec.type === 'vector3') continue;
+      if (spec.type === 'color' || spec.type === 'list') continue;
       expect((m as unknown as Record<string, unknown>)[name]).toEqual(spec.default);
     }
     expect('SL_LIT' in m.defines).toBe(false);
@@ -68,6 +68,16 @@ describe('TextureMaterial options', () => {
     m.magFilter = 'map';
     m.wrap = 'map';
     expect(m.sampledTexture).toBe(map);
+  });
+
+  it('a new map of another kind gets a copy of its own kind (a DataTexture copy cannot hold an image)', () => {
+    const m = new TextureMaterial({ map: checkerboardTexture({ size: 8, checks: 2 }), magFilter: 'nearest' });
+    expect((m.sampledTexture as { isDataTexture?: boolean }).isDataTexture).toBe(true);
+    const image = new Texture({ width: 4, height: 4 });
+    m.map = image;
+    expect(m.sampledTexture).not.toBe(image);
+    expect((m.sampledTexture as { isDataTexture?: boolean }).isDataTexture).toBeUndefined();
+    expect(m.sampledTexture!.source).toBe(image.source);
   });
 
   it("display 'mipColors' samples a coloured chain of the map's size with the map's sampler", () => {

@@ -100,6 +100,22 @@ describe('levelColor and the coloured mip chain', () => {
   it('mipColorChain has WebGL level sizes down to 1×1, each flat levelColor(k)', () => {
     const chain = mipColorChain(8, 2);
     expect(chain.map((c) => [c.width, c.height])).toEqual([[8, 2], [4, 1], [2, 1], [1, 1]]);
-    chain.forEach((c, k) => expect(Array.from(c.data.slice(0, 3))).toEqual(levelColor(k).map((x) => Math.fround(x))));
+    chain.forEach((c, k) => expect(Array.from(c.data).slice(0, 3)).toEqual(levelColor(k).map((x) => Math.fround(x))));
+  });
+});
+
+describe('the GLSL library (src/glsl/texture)', () => {
+  it('one function per file, named after the file, with a header saying what it does', async () => {
+    const { readdirSync } = await import('node:fs');
+    const dir = new URL('../../src/glsl/texture/', import.meta.url);
+    const files = readdirSync(dir).filter((f) => f.endsWith('.glsl'));
+    expect(files.length).toBeGreaterThanOrEqual(7);
+    for (const f of files) {
+      const name = f.replace(/\.glsl$/, '');
+      const src = readFileSync(new URL(f, dir), 'utf8');
+      expect(src.startsWith(`// ${name} — `), f).toBe(true);
+      const functions = [...src.matchAll(/^(?:float|vec[234]|void|bool)\s+(\w+)\s*\(/gm)].map((m) => m[1]);
+      expect(functions, f).toEqual([name]);
+    }
   });
 });

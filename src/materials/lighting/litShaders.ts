@@ -21,6 +21,12 @@ export const LIGHTING_GLSL = [lambert, phongSpecular, blinnSpecular, distanceAtt
 export interface SurfaceChunks {
   fragment: string;
   vertexPars?: string;
+  /**
+   * Runs first in the vertex shader and may change `slObjectPosition` and `slObjectNormal`
+   * (object space; start as the attributes): everything after — gl_Position, the lighting
+   * position and normal, Gouraud lighting — uses them. A displacement map goes here.
+   */
+  vertexBegin?: string;
   vertexMain?: string;
 }
 
@@ -63,14 +69,17 @@ export function litVertexShader(surface: SurfaceChunks): string {
 ${surface.vertexPars ?? ''}
 void main() {
   vSlUv = uv;
-  vec4 mvPosition = modelViewMatrix * vec4(position, 1.0);
+  vec3 slObjectPosition = position;
+  vec3 slObjectNormal = normal;
+${surface.vertexBegin ?? ''}
+  vec4 mvPosition = modelViewMatrix * vec4(slObjectPosition, 1.0);
   gl_Position = projectionMatrix * mvPosition;
 #ifdef SL_WORLD_SPACE
-  vSlPosition = (modelMatrix * vec4(position, 1.0)).xyz;
-  vSlNormal = normalize(transpose(inverse(mat3(modelMatrix))) * normal);
+  vSlPosition = (modelMatrix * vec4(slObjectPosition, 1.0)).xyz;
+  vSlNormal = normalize(transpose(inverse(mat3(modelMatrix))) * slObjectNormal);
 #else
   vSlPosition = mvPosition.xyz;
-  vSlNormal = normalize(normalMatrix * normal);
+  vSlNormal = normalize(normalMatrix * slObjectNormal);
 #endif
 #ifdef USE_COLOR
   vSlColor = color;

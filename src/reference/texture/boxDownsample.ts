@@ -1,12 +1,14 @@
 import type { TexImage } from './image';
 
 /**
- * One box-filtered mip level: each texel the average of the 2×2 texels under it
- * (odd sizes: the next level is ⌊n/2⌋, at least 1, and the box covers the texels
- * that map into it). Values are averaged as given: pass linear values for a colour
- * texture, which is what a correct mip chain averages.
+ * One box-filtered mip level: each texel the average of the 2×2 texels under it (a
+ * side already 1 texel long stays 1). Power-of-two sizes only, where the box is exact.
+ * Values are averaged as given: pass linear values for a colour texture, which is
+ * what a correct mip chain averages.
  */
 export function boxDownsample(img: TexImage): TexImage & { data: Float32Array } {
+  const pot = (n: number) => n >= 1 && (n & (n - 1)) === 0;
+  if (!pot(img.width) || !pot(img.height)) throw new RangeError(`boxDownsample: ${img.width}×${img.height} is not a power-of-two size`);
   const width = Math.max(1, img.width >> 1);
   const height = Math.max(1, img.height >> 1);
   const fx = img.width / width;

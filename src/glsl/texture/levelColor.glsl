@@ -1,0 +1,15 @@
+// levelColor — one colour per mip level (linear RGB; red, orange, yellow, green, cyan,
+// blue, violet, magenta, white, grey, dark grey, brown), blended between neighbours
+// for a fractional level. The coloured mip chain paints level k with levelColor(k), so
+// a heat map of λ and the hardware's choice of level read with the same legend.
+const vec3 SL_LEVEL_COLORS[12] = vec3[12](
+  vec3(1.0, 0.2, 0.2), vec3(1.0, 0.6, 0.0), vec3(1.0, 1.0, 0.2), vec3(0.2, 0.8, 0.2),
+  vec3(0.0, 0.8, 0.8), vec3(0.2, 0.4, 1.0), vec3(0.6, 0.2, 1.0), vec3(1.0, 0.2, 0.8),
+  vec3(1.0, 1.0, 1.0), vec3(0.6, 0.6, 0.6), vec3(0.2, 0.2, 0.2), vec3(0.4, 0.2, 0.0)
+);
+
+vec3 levelColor(float level) {
+  float l = clamp(level, 0.0, 11.0);
+  int i = int(floor(l));
+  return mix(SL_LEVEL_COLORS[i], SL_LEVEL_COLORS[min(i + 1, 11)], l - float(i));
+}
