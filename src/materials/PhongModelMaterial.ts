@@ -1,36 +1,13 @@
-import type { Color, Texture } from 'three';
-import { PHONG_MODEL_SCHEMA } from '../params/lighting';
+import type { Texture } from 'three';
+import { FIXED_LIGHT_SCHEMA, PHONG_MODEL_SCHEMA } from '../params/lighting';
 import type { ParamValue } from '../params/schema';
+import type { ColorInput, OptionsOf, ValuesOf } from '../params/types';
 import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
-import type { FixedLight } from './lighting/lightUniforms';
 
-export type PhongModelOptions = Partial<{
-  emissive: ColorInput;
-  ambient: ColorInput;
-  diffuse: ColorInput;
-  specular: ColorInput;
-  shininess: number;
-  specularModel: 'blinn' | 'phong';
-  shading: 'fragment' | 'vertex';
-  space: 'view' | 'world';
-  twoSided: boolean;
-  vertexColors: boolean;
-  map: Texture | null;
-  lightLoop: 'uniform' | 'unrolled';
-  fixedLights: FixedLightInput[];
-}>;
-export type ColorInput = Color | string | number | [number, number, number];
-export type FixedLightInput = Partial<{
-  type: 'directional' | 'point';
-  frame: 'view' | 'world';
-  direction: [number, number, number] | { x: number; y: number; z: number };
-  position: [number, number, number] | { x: number; y: number; z: number };
-  color: ColorInput;
-  intensity: number;
-  distance: number;
-  decay: number;
-}>;
+export type PhongModelOptions = OptionsOf<typeof PHONG_MODEL_SCHEMA>;
+export type FixedLightInput = OptionsOf<typeof FIXED_LIGHT_SCHEMA>;
+export type { ColorInput };
 
 const SURFACE = /* glsl */ `
 #ifdef SL_MAP
@@ -53,26 +30,16 @@ vec4 slSurfaceColor() {
  * per-vertex (Gouraud) shading, view- or world-space lighting, two-sided lighting,
  * and three's scene lights read without ever recompiling when they change.
  */
+// The options as properties (installSchemaProperties), typed from the schema.
+export interface PhongModelMaterial extends ValuesOf<typeof PHONG_MODEL_SCHEMA> {}
+
 export class PhongModelMaterial extends LitMaterial {
   declare readonly isPhongModelMaterial: true;
-  declare emissive: Color;
-  declare ambient: Color;
-  declare diffuse: Color;
-  declare specular: Color;
-  declare shininess: number;
-  declare specularModel: 'blinn' | 'phong';
-  declare shading: 'fragment' | 'vertex';
-  declare space: 'view' | 'world';
-  declare twoSided: boolean;
-  declare lightLoop: 'uniform' | 'unrolled';
-  declare map: Texture | null;
-  declare fixedLights: FixedLight[];
-  // vertexColors is three's Material.vertexColors, routed through the schema.
 
   static readonly schema = PHONG_MODEL_SCHEMA;
 
   constructor(options: PhongModelOptions = {}) {
-    super('PhongModelMaterial', PHONG_MODEL_SCHEMA, options as Record<string, unknown>);
+    super('PhongModelMaterial', PHONG_MODEL_SCHEMA, options);
     Object.defineProperty(this, 'isPhongModelMaterial', { value: true });
   }
 

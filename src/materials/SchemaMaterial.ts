@@ -16,13 +16,13 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   declare readonly schema: Schema;
   declare readonly owner: string;
 
-  protected constructor(owner: string, schema: Schema, options: Record<string, unknown>) {
+  protected constructor(owner: string, schema: Schema, options: object) {
     super();
     Object.defineProperty(this, 'owner', { value: owner });
     Object.defineProperty(this, 'schema', { value: schema });
     this.type = owner;
     // Validate everything before touching any state, so a bad option leaves nothing half-built.
-    const values = { ...validateOptions(owner, schema, {}, '', true), ...validateOptions(owner, schema, options) };
+    const values = { ...validateOptions(owner, schema, {}, '', true), ...validateOptions(owner, schema, options as Record<string, unknown>) };
     this.params = {};
     this.initShader();
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
@@ -45,8 +45,8 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   }
 
   /** Sets several options at once; all are validated before any is applied. */
-  setOptions(options: Record<string, unknown>): this {
-    const values = validateOptions(this.owner, this.schema, options);
+  setOptions(options: object): this {
+    const values = validateOptions(this.owner, this.schema, options as Record<string, unknown>);
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
     return this;
   }

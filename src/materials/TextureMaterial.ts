@@ -1,44 +1,17 @@
-import { Matrix3, type Color, type Texture } from 'three';
+import { Matrix3, type Texture } from 'three';
 import { TEXTURE_SCHEMA } from '../params/texture';
 import type { ParamValue } from '../params/schema';
 import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
-import type { FixedLight } from './lighting/lightUniforms';
-import type { ColorInput, FixedLightInput } from './PhongModelMaterial';
+import type { OptionsOf, ValuesOf } from '../params/types';
 import { SampledMap } from './texture/SampledMap';
 import { lastMipLevel, type SamplerOverrides } from './texture/samplerSettings';
 import { TEXTURE_SURFACE } from './texture/textureShaders';
 
-export type MagFilterOption = 'map' | 'nearest' | 'linear';
-export type MinFilterOption = 'map' | 'nearest' | 'linear' | 'nearestMipmapNearest' | 'nearestMipmapLinear' | 'linearMipmapNearest' | 'linearMipmapLinear';
-export type WrapOption = 'map' | 'clamp' | 'repeat' | 'mirror';
-
-export type TextureMaterialOptions = Partial<{
-  map: Texture | null;
-  magFilter: MagFilterOption;
-  minFilter: MinFilterOption;
-  wrap: WrapOption;
-  anisotropy: number;
-  lod: 'auto' | 'level' | 'grad';
-  bias: number;
-  level: number;
-  gradScale: number;
-  display: 'map' | 'mipColors' | 'level';
-  lit: boolean;
-  displacementMap: Texture | null;
-  displacementScale: number;
-  displacementLevel: number;
-  emissive: ColorInput;
-  ambient: ColorInput;
-  diffuse: ColorInput;
-  specular: ColorInput;
-  shininess: number;
-  specularModel: 'blinn' | 'phong';
-  shading: 'fragment' | 'vertex';
-  space: 'view' | 'world';
-  twoSided: boolean;
-  fixedLights: FixedLightInput[];
-}>;
+export type TextureMaterialOptions = OptionsOf<typeof TEXTURE_SCHEMA>;
+export type MagFilterOption = (typeof TEXTURE_SCHEMA)['magFilter']['values'][number];
+export type MinFilterOption = (typeof TEXTURE_SCHEMA)['minFilter']['values'][number];
+export type WrapOption = (typeof TEXTURE_SCHEMA)['wrap']['values'][number];
 
 const UNIFORM_OF: Record<string, string> = {
   bias: 'slBias',
@@ -67,39 +40,18 @@ const IDENTITY = new Matrix3();
  * The map's offset/repeat/rotation apply (texture.matrix, updated before each draw
  * when matrixAutoUpdate is on, as three's own materials do).
  */
+// The options as properties (installSchemaProperties), typed from the schema.
+export interface TextureMaterial extends ValuesOf<typeof TEXTURE_SCHEMA> {}
+
 export class TextureMaterial extends LitMaterial {
   declare readonly isTextureMaterial: true;
-  declare map: Texture | null;
-  declare magFilter: MagFilterOption;
-  declare minFilter: MinFilterOption;
-  declare wrap: WrapOption;
-  declare anisotropy: number;
-  declare lod: 'auto' | 'level' | 'grad';
-  declare bias: number;
-  declare level: number;
-  declare gradScale: number;
-  declare display: 'map' | 'mipColors' | 'level';
-  declare lit: boolean;
-  declare displacementMap: Texture | null;
-  declare displacementScale: number;
-  declare displacementLevel: number;
-  declare emissive: Color;
-  declare ambient: Color;
-  declare diffuse: Color;
-  declare specular: Color;
-  declare shininess: number;
-  declare specularModel: 'blinn' | 'phong';
-  declare shading: 'fragment' | 'vertex';
-  declare space: 'view' | 'world';
-  declare twoSided: boolean;
-  declare fixedLights: FixedLight[];
   // Not a class field: applyParam runs inside the base constructor, before fields exist.
   declare private sampled: SampledMap;
 
   static readonly schema = TEXTURE_SCHEMA;
 
   constructor(options: TextureMaterialOptions = {}) {
-    super('TextureMaterial', TEXTURE_SCHEMA, options as Record<string, unknown>);
+    super('TextureMaterial', TEXTURE_SCHEMA, options);
     Object.defineProperty(this, 'isTextureMaterial', { value: true });
     this.syncMap();
   }

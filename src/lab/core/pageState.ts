@@ -10,6 +10,8 @@ export interface PageState {
   set(name: string, value: unknown): boolean;
   /** Writes the state to the URL (only values that differ from the defaults). */
   save(): void;
+  /** A control's onChange: validate and store, then `apply` and save; a bad value is reported and dropped. */
+  control(apply: () => void): (name: string, value: unknown) => void;
 }
 
 /**
@@ -30,7 +32,7 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
     }
   }
   const defaultValues = defaults(owner, schema);
-  return {
+  const state: PageState = {
     values,
     problems: messages,
     set(name, value) {
@@ -50,5 +52,13 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
       writeQuery(schema, values, defaultValues, q, prefix);
       ctx.setQuery(q);
     },
+    control(apply) {
+      return (name, value) => {
+        if (!state.set(name, value)) return;
+        apply();
+        state.save();
+      };
+    },
   };
+  return state;
 }

@@ -30,7 +30,7 @@ export abstract class LitMaterial extends SchemaMaterial {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
 
-  protected constructor(owner: string, schema: Schema, options: Record<string, unknown>) {
+  protected constructor(owner: string, schema: Schema, options: object) {
     super(owner, schema, options);
   }
 

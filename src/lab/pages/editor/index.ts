@@ -1,5 +1,4 @@
-import { Color, Mesh, PerspectiveCamera, PointLight, DirectionalLight, AmbientLight, Scene, SphereGeometry, PlaneGeometry, type ShaderMaterial } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { Color, Mesh, PointLight, DirectionalLight, AmbientLight, Scene, SphereGeometry, PlaneGeometry, type ShaderMaterial } from 'three';
 import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
 import { PatternMaterial } from '../../../materials/PatternMaterial';
 import type { Schema } from '../../../params/schema';
@@ -7,6 +6,7 @@ import { createPanel } from '../../core/controls';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { createViewport } from '../../core/viewport';
+import { createOrbitCamera } from '../../core/orbitCamera';
 import { offsetOf, relabelLines, watchShaderErrors } from './shaderErrors';
 
 const MATERIALS: Record<string, () => ShaderMaterial> = {
@@ -56,13 +56,8 @@ function mount(ctx: PageContext): () => void {
   ctx.viewport.append(layout);
 
   const view = createViewport(viewPane);
-  const camera = new PerspectiveCamera(40, 1, 0.1, 100);
+  const { camera, orbit } = createOrbitCamera(view);
   camera.position.set(0, 0, 4);
-  const orbit = new OrbitControls(camera, view.canvas);
-  view.onResize((w, h) => {
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  });
   const scene = new Scene();
   scene.background = new Color(0x07080b);
   const point = new PointLight(0xffaa66, 2, 0, 1);

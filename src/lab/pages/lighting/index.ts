@@ -1,5 +1,4 @@
-import { Color, DirectionalLight, DoubleSide, Mesh, type BufferGeometry, type Material, MeshPhongMaterial, PerspectiveCamera, Scene, Vector3 } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { Color, DirectionalLight, DoubleSide, Mesh, type BufferGeometry, type Material, MeshPhongMaterial, Scene, Vector3 } from 'three';
 import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
 import { PHONG_MODEL_SCHEMA } from '../../../params/lighting';
 import { addSchemaControls, createPanel } from '../../core/controls';
@@ -7,6 +6,7 @@ import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
+import { createOrbitCamera } from '../../core/orbitCamera';
 import { LabLights } from './lights';
 import { presets } from './presets';
 import { probeGeometry, probeTexture } from './probe';
@@ -35,14 +35,8 @@ function mount(given: PageContext): () => void {
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
 
-  const camera = new PerspectiveCamera(40, 1, 0.1, 100);
+  const { camera, orbit } = createOrbitCamera(view);
   camera.position.set(0, 0, 4.2);
-  const orbit = new OrbitControls(camera, view.canvas);
-  orbit.enableDamping = true;
-  view.onResize((w, h) => {
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  });
 
   const scene = new Scene();
   scene.background = new Color(0x07080b);
@@ -110,18 +104,8 @@ function mount(given: PageContext): () => void {
   apply();
 
   const gui = createPanel(ctx.panel, 'Lighting');
-  const onMaterial = (name: string, value: unknown) => {
-    if (!mat.set(name, value)) return;
-    apply();
-    mat.save();
-  };
-  const onPage = (name: string, value: unknown) => {
-    if (!page.set(name, value)) return;
-    apply();
-    page.save();
-  };
-  addSchemaControls(gui, PHONG_MODEL_SCHEMA, mat.values, onMaterial);
-  addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, onPage);
+  addSchemaControls(gui, PHONG_MODEL_SCHEMA, mat.values, mat.control(apply));
+  addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, page.control(apply));
   for (const f of gui.folders.slice(4)) f.close();
 
   const standInDir = new Vector3();

@@ -1,6 +1,5 @@
 import './textures.css';
-import { AmbientLight, Color, DirectionalLight, Mesh, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, type Texture } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { AmbientLight, Color, DirectionalLight, Mesh, PlaneGeometry, Scene, SphereGeometry, type Texture } from 'three';
 import { TextureMaterial } from '../../../materials/TextureMaterial';
 import { lastMipLevel } from '../../../materials/texture/samplerSettings';
 import { TEXTURE_SCHEMA } from '../../../params/texture';
@@ -9,6 +8,7 @@ import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
+import { createOrbitCamera } from '../../core/orbitCamera';
 import { attachImageInput } from './fileInput';
 import { PageImages } from './images';
 import { createLevelLegend } from './legend';
@@ -60,13 +60,7 @@ function mount(given: PageContext): () => void {
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
 
-  const camera = new PerspectiveCamera(50, 1, 0.05, 200);
-  const orbit = new OrbitControls(camera, view.canvas);
-  orbit.enableDamping = true;
-  view.onResize((w, h) => {
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-  });
+  const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200 });
 
   const scene = new Scene();
   scene.background = new Color(0x0b0d12);
@@ -134,17 +128,11 @@ function mount(given: PageContext): () => void {
   };
 
   const gui = createPanel(ctx.panel, 'Textures');
-  const onPage = (name: string, value: unknown) => {
-    if (!page.set(name, value)) return;
+  const onPage = page.control(() => {
     ctx.report([]);
     apply();
-    page.save();
-  };
-  const onMaterial = (name: string, value: unknown) => {
-    if (!mat.set(name, value)) return;
-    apply();
-    mat.save();
-  };
+  });
+  const onMaterial = mat.control(apply);
   const pageControls = addSchemaControls(gui, TEXTURES_PAGE_SCHEMA, page.values, onPage);
   const input = attachImageInput(
     ctx.viewport,
