@@ -105,6 +105,23 @@ describe('specular models, spaces, sides and colour sources', () => {
   });
 });
 
+describe('any three.js mesh', () => {
+  it('an InstancedMesh (instance transform and instanceColor) draws as the same Mesh with that transform and colour', async () => {
+    const out = await h.call<{ meshPixels: EncodedPixels; instancedPixels: EncodedPixels }>('renderInstancedPair', sphere([DIRECTIONAL, POINT, { ...AMBIENT, intensity: 0.3 }]));
+    const a = decodePixels(out.meshPixels);
+    const b = decodePixels(out.instancedPixels);
+    const d = diffImages(a, b);
+    expect(d.max).toBeLessThanOrEqual(1);
+    // and something was drawn
+    expect(a.data.some((v, i) => i % 4 === 1 && v > 40)).toBe(true);
+  });
+
+  it('an RGBA colour attribute works as the RGB one', async () => {
+    const out = await h.call<{ rgbPixels: EncodedPixels; rgbaPixels: EncodedPixels }>('renderRgbaVertexColors', sphere([DIRECTIONAL]));
+    expect(diffImages(decodePixels(out.rgbPixels), decodePixels(out.rgbaPixels)).max).toBeLessThanOrEqual(1);
+  });
+});
+
 describe('fixedLights: lights owned by the material', () => {
   const at = (position: [number, number, number], frame: 'view' | 'world') =>
     sphere([], { fixedLights: [{ type: 'directional', frame, direction: [0.3, 0.6, 1], intensity: 1 }, { type: 'point', frame, position: [1, 1, 2], intensity: 2, decay: 1 }] }, {

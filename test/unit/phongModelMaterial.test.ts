@@ -26,6 +26,14 @@ describe('PhongModelMaterial options', () => {
     expect(m.version).toBe(version);
   });
 
+  it('a colour property can be changed in place, as three’s material.color can', () => {
+    const m = new PhongModelMaterial({ diffuse: 0xff0000 });
+    m.diffuse.setHex(0x00ff00);
+    m.specular.multiplyScalar(0);
+    expect((m.uniforms.slDiffuse.value as Color).getHex()).toBe(0x00ff00);
+    expect((m.uniforms.slSpecular.value as Color).getHex()).toBe(0);
+  });
+
   it('options that need another program update the defines and needsUpdate', () => {
     const m = new PhongModelMaterial();
     const version = m.version;

@@ -75,7 +75,8 @@ export abstract class LitMaterial extends SchemaMaterial {
 
   protected applyParam(name: string, value: ParamValue): void {
     if (name in COLOR_UNIFORMS) {
-      (this.uniforms[COLOR_UNIFORMS[name]].value as Color).copy(value as Color);
+      // The property's Color is the uniform's value, so material.diffuse.set(…) works as in three.
+      this.uniforms[COLOR_UNIFORMS[name]].value = value;
     } else if (name === 'shininess') {
       this.uniforms.slShininess.value = value;
     } else if (name in PROGRAM_DEFINES) {

@@ -31,12 +31,18 @@ export interface SurfaceChunks {
 }
 
 // Shared by both stages: the material's terms and the eye vector in the lighting space.
+// Colour per vertex comes from the colour attribute (vertexColors, RGB or RGBA), an
+// InstancedMesh's instanceColor or a BatchedMesh's colours — three defines these
+// differently in each stage, but SL_COLOR comes out the same in both.
 const COMMON = /* glsl */ `
+#if defined(USE_COLOR) || defined(USE_COLOR_ALPHA) || defined(USE_INSTANCING_COLOR) || defined(USE_BATCHING_COLOR)
+#define SL_COLOR
+#endif
 varying vec2 vSlUv;
 varying vec3 vSlPosition;
 varying vec3 vSlNormal;
-#ifdef USE_COLOR
-varying vec3 vSlColor;
+#ifdef SL_COLOR
+varying vec4 vSlColor;
 #endif
 #if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
 varying vec3 vSlScaled;
@@ -64,14 +70,40 @@ vec3 slEyeVector(vec3 p) {
 #endif
 `;
 
+// three's own chunks for morph targets, skinning and batching: with them any Mesh,
+// SkinnedMesh, InstancedMesh or BatchedMesh draws with these materials.
 export function litVertexShader(surface: SurfaceChunks): string {
   return /* glsl */ `${COMMON}
+#include <batching_pars_vertex>
+#include <morphtarget_pars_vertex>
+#include <skinning_pars_vertex>
 ${surface.vertexPars ?? ''}
 void main() {
   vSlUv = uv;
-  vec3 slObjectPosition = position;
-  vec3 slObjectNormal = normal;
+#include <batching_vertex>
+#include <morphinstance_vertex>
+  vec3 objectNormal = vec3(normal);
+#include <morphnormal_vertex>
+#include <skinbase_vertex>
+#include <skinnormal_vertex>
+  vec3 transformed = vec3(position);
+#include <morphtarget_vertex>
+#include <skinning_vertex>
+  vec3 slObjectPosition = transformed;
+  vec3 slObjectNormal = objectNormal;
 ${surface.vertexBegin ?? ''}
+#if defined(USE_INSTANCING) || defined(USE_BATCHING)
+  // The instance's own transform comes before the object's (as three's project_vertex).
+  mat4 slInstance = mat4(1.0);
+#ifdef USE_BATCHING
+  slInstance = batchingMatrix;
+#endif
+#ifdef USE_INSTANCING
+  slInstance = instanceMatrix * slInstance;
+#endif
+  slObjectPosition = (slInstance * vec4(slObjectPosition, 1.0)).xyz;
+  slObjectNormal = transpose(inverse(mat3(slInstance))) * slObjectNormal;
+#endif
   vec4 mvPosition = modelViewMatrix * vec4(slObjectPosition, 1.0);
   gl_Position = projectionMatrix * mvPosition;
 #ifdef SL_WORLD_SPACE
@@ -81,14 +113,25 @@ ${surface.vertexBegin ?? ''}
   vSlPosition = mvPosition.xyz;
   vSlNormal = normalize(normalMatrix * slObjectNormal);
 #endif
-#ifdef USE_COLOR
-  vSlColor = color;
+#ifdef SL_COLOR
+  vSlColor = vec4(1.0);
+#ifdef USE_COLOR_ALPHA
+  vSlColor *= color;
+#elif defined(USE_COLOR)
+  vSlColor.rgb *= color;
+#endif
+#ifdef USE_INSTANCING_COLOR
+  vSlColor.rgb *= instanceColor.rgb;
+#endif
+#ifdef USE_BATCHING_COLOR
+  vSlColor *= getBatchingColor(getIndirectIndex(gl_DrawID));
+#endif
 #endif
 #if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
   // Gouraud: the whole model at the vertex, vertex colour included; only colours are interpolated.
   PhongTerms t = phongSceneLights(slSurface(), vSlPosition, vSlNormal, slEyeVector(vSlPosition));
-#ifdef USE_COLOR
-  t.scaled *= color;
+#ifdef SL_COLOR
+  t.scaled *= vSlColor.rgb;
 #endif
   vSlScaled = t.scaled;
   vSlAdd = t.add;
@@ -104,8 +147,12 @@ uniform float opacity;
 ${surface.fragment}
 void main() {
   vec4 surface = slSurfaceColor();
-#if defined(USE_COLOR) && !(defined(SL_LIT) && defined(SL_VERTEX_SHADING))
-  surface.rgb *= vSlColor;
+#ifdef SL_COLOR
+#if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
+  surface.a *= vSlColor.a;
+#else
+  surface *= vSlColor;
+#endif
 #endif
 #ifdef SL_LIT
 #ifdef SL_VERTEX_SHADING

@@ -1,4 +1,4 @@
-import { MeshPhongMaterial, PointLight, SpotLight, HemisphereLight, AmbientLight, type Material } from 'three';
+import { AmbientLight, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, MeshPhongMaterial, PointLight, Quaternion, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
@@ -69,4 +69,44 @@ export function programCountAfterModelChange(spec: LightingSceneSpec) {
   const after = r.info.programs?.length ?? 0;
   material.dispose();
   return { before, after };
+}
+
+/**
+ * The same sphere drawn twice: as an InstancedMesh whose instance has a transform and a
+ * colour, and as a plain Mesh with that transform and the colour folded into c_d and c_a.
+ */
+export function renderInstancedPair(spec: LightingSceneSpec) {
+  const r = renderer(spec.size, spec.size);
+  const transform = new Matrix4().compose(new Vector3(0.2, -0.1, 0), new Quaternion().setFromEuler(new Euler(0.3, 0.5, 0)), new Vector3(0.9, 0.6, 0.8));
+  const tint = new Color(0.4, 0.9, 0.6);
+  const plain = new PhongModelMaterial({ ...spec.material });
+  plain.diffuse.multiply(tint);
+  plain.ambient.multiply(tint);
+  const a = buildLightingScene(spec, plain);
+  a.mesh.applyMatrix4(transform);
+  const meshPixels = renderPixels(r, a.scene, a.camera);
+
+  const instanced = new PhongModelMaterial({ ...spec.material });
+  const b = buildLightingScene(spec, instanced);
+  b.scene.remove(b.mesh);
+  const im = new InstancedMesh(b.mesh.geometry, instanced, 1);
+  im.setMatrixAt(0, transform);
+  im.setColorAt(0, tint);
+  b.scene.add(im);
+  const instancedPixels = renderPixels(r, b.scene, b.camera);
+  return { meshPixels, instancedPixels };
+}
+
+/** A colour attribute with alpha (vertexAlphas in three) against the same colours without it. */
+export function renderRgbaVertexColors(spec: LightingSceneSpec) {
+  const r = renderer(spec.size, spec.size);
+  const rgb = buildLightingScene({ ...spec, vertexColors: true }, new PhongModelMaterial({ ...spec.material, vertexColors: true }));
+  const rgbPixels = renderPixels(r, rgb.scene, rgb.camera);
+  const rgba = buildLightingScene({ ...spec, vertexColors: true }, new PhongModelMaterial({ ...spec.material, vertexColors: true }));
+  const c = rgba.mesh.geometry.getAttribute('color');
+  const four = new Float32Array(c.count * 4);
+  for (let i = 0; i < c.count; i++) four.set([c.getX(i), c.getY(i), c.getZ(i), 1], i * 4);
+  rgba.mesh.geometry.setAttribute('color', new BufferAttribute(four, 4));
+  const rgbaPixels = renderPixels(r, rgba.scene, rgba.camera);
+  return { rgbPixels, rgbaPixels };
 }
