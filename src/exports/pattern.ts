@@ -1,1 +1,11 @@
-export {};
+// Procedural patterns that stay anti-aliased when magnified and when minified (issue 3).
+export { PatternMaterial, type PatternOptions, type PatternName, type AntialiasMode } from '../materials/PatternMaterial';
+export { PatternGroundTruthMaterial } from '../materials/pattern/PatternGroundTruthMaterial';
+export { PATTERN_SCHEMA, GROUND_TRUTH_SCHEMA } from '../params/pattern';
+/** GLSL sources: every function file by name, and the concatenations a shader can include. */
+export { PATTERN_GLSL, AA_GLSL, GROUND_TRUTH_GLSL, PATTERN_SOURCES, AA_SOURCES } from '../materials/pattern/patternGlsl';
+/** `slPatternCoverage(uv, dx, dy)` for the pattern/mode selected by SL_PATTERN_* / SL_AA_* defines. */
+export { PATTERN_COVERAGE_GLSL, patternDefine, modeDefine, PATTERNS, MODES } from '../materials/pattern/patternChunk';
+/** The TypeScript twins of src/glsl/pattern and src/glsl/aa (same names, same maths). */
+export * as patternReference from '../reference/pattern/index';
+export * as aaReference from '../reference/aa/index';

@@ -1,0 +1,107 @@
+import { Color } from 'three';
+import { PATTERN_SCHEMA } from '../params/pattern';
+import type { ParamValue } from '../params/schema';
+import { installSchemaProperties } from './SchemaMaterial';
+import { LitMaterial } from './lighting/LitMaterial';
+import type { FixedLight } from './lighting/lightUniforms';
+import type { ColorInput, FixedLightInput } from './PhongModelMaterial';
+import { MODES, modeDefine, PATTERN_SURFACE_GLSL, PATTERNS, patternDefine } from './pattern/patternChunk';
+
+export type PatternName = (typeof PATTERNS)[number];
+export type AntialiasMode = (typeof MODES)[number];
+
+export type PatternOptions = Partial<{
+  pattern: PatternName;
+  color1: ColorInput;
+  color2: ColorInput;
+  frequency: number;
+  width: number;
+  antialias: AntialiasMode;
+  blur: number;
+  samples: number;
+  lit: boolean;
+  emissive: ColorInput;
+  ambient: ColorInput;
+  diffuse: ColorInput;
+  specular: ColorInput;
+  shininess: number;
+  specularModel: 'blinn' | 'phong';
+  shading: 'fragment' | 'vertex';
+  space: 'view' | 'world';
+  twoSided: boolean;
+  fixedLights: FixedLightInput[];
+}>;
+
+const UNIFORMS: Record<string, string> = { frequency: 'slFrequency', width: 'slWidth', blur: 'slBlur', samples: 'slSamples' };
+
+/**
+ * Procedural patterns (stripes, checker, grid, dots, rings) that stay anti-aliased when
+ * magnified and when minified: every pattern in every mode of src/glsl/aa ('none', 'blur',
+ * 'fwidth', 'box', 'supersample'), evaluated on the geometry's uv. Unlit by default; with
+ * `lit: true` the filtered pattern is the diffuse colour of the classic lighting model
+ * (the same GLSL as PhongModelMaterial, through LitMaterial).
+ */
+export class PatternMaterial extends LitMaterial {
+  declare readonly isPatternMaterial: true;
+  declare pattern: PatternName;
+  declare color1: Color;
+  declare color2: Color;
+  declare frequency: number;
+  declare width: number;
+  declare antialias: AntialiasMode;
+  declare blur: number;
+  declare samples: number;
+  declare lit: boolean;
+  declare emissive: Color;
+  declare ambient: Color;
+  declare diffuse: Color;
+  declare specular: Color;
+  declare shininess: number;
+  declare specularModel: 'blinn' | 'phong';
+  declare shading: 'fragment' | 'vertex';
+  declare space: 'view' | 'world';
+  declare twoSided: boolean;
+  declare fixedLights: FixedLight[];
+
+  static readonly schema = PATTERN_SCHEMA;
+
+  constructor(options: PatternOptions = {}) {
+    super('PatternMaterial', PATTERN_SCHEMA, options as Record<string, unknown>);
+    Object.defineProperty(this, 'isPatternMaterial', { value: true });
+  }
+
+  protected surface() {
+    return {
+      chunks: { fragment: PATTERN_SURFACE_GLSL },
+      uniforms: {
+        slColor1: { value: new Color() },
+        slColor2: { value: new Color() },
+        slFrequency: { value: 10 },
+        slWidth: { value: 0.5 },
+        slBlur: { value: 0.03 },
+        slSamples: { value: 4 },
+      },
+    };
+  }
+
+  protected isLit(): boolean {
+    // Runs once before the options exist (LitMaterial.initShader): unlit until 'lit' is applied.
+    return this.params?.lit === true;
+  }
+
+  protected applySurfaceParam(name: string, value: ParamValue): void {
+    if (name === 'color1' || name === 'color2') {
+      (this.uniforms[name === 'color1' ? 'slColor1' : 'slColor2'].value as Color).copy(value as Color);
+    } else if (name in UNIFORMS) {
+      this.uniforms[UNIFORMS[name]].value = value;
+    } else if (name === 'pattern') {
+      for (const p of PATTERNS) this.setDefine(patternDefine(p), p === value);
+    } else if (name === 'antialias') {
+      for (const m of MODES) this.setDefine(modeDefine(m), m === value);
+    } else if (name === 'lit') {
+      this.setDefine('SL_LIT', value as boolean);
+    }
+  }
+}
+
+installSchemaProperties(PatternMaterial, PATTERN_SCHEMA);

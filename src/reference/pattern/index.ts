@@ -1,0 +1,6 @@
+export * from './stripes';
+export * from './checker';
+export * from './grid';
+export * from './dots';
+export * from './rings';
+export * from './coverage';
