@@ -13,6 +13,9 @@ const MODES = [
   { label: 'fwidth', options: { antialias: 'fwidth' } },
   { label: 'box', options: { antialias: 'box' } },
   { label: 'supersample 4×4', options: { antialias: 'supersample', samples: 4 } },
+  // bakePattern (issue 4): the pattern box-filtered into every mip level, sampled by the hardware.
+  { label: 'baked, trilinear', options: {}, baked: 1 },
+  { label: 'baked, aniso ×16', options: {}, baked: 16 },
 ] as const;
 const WIDTH = 320;
 const HEIGHT = 200;
@@ -79,7 +82,7 @@ export default async function aa(ctx: BenchContext): Promise<void> {
       const t: Record<string, number> = {};
       for (const m of MODES) {
         t[m.label] = await page.call<number>('aaTiming', {
-          width: 1024, height: 1024, view: VIEW, material: { ...MATERIAL, pattern, frequency: baseFrequency * 8, ...m.options }, frames: 9,
+          width: 1024, height: 1024, view: VIEW, material: { ...MATERIAL, pattern, frequency: baseFrequency * 8 }, mode: m, frames: 9,
         });
       }
       rounds.push(t);
@@ -105,6 +108,8 @@ export default async function aa(ctx: BenchContext): Promise<void> {
     'RMSE in linear RGB (0..1). Magnified: footprint < 1 period; minified: > 1 period. Flicker: mean per-pixel change between frames ',
     'shifted by ¼ and ½ pixel, and its ratio to the ground truth\'s own change. ms/frame: 1024×1024, SwiftShader (CPU, a shared 2-core machine), median of 5 rounds of 9 frames, ',
     'with the cost above \'none\' in brackets.',
+    '',
+    "'baked': bakePattern's texture (every mip level the pattern box-filtered to that level; a 256² tile of two periods, repeated — rings, which do not tile, baked whole at up to 4096²) sampled by TextureMaterial, trilinear or with ×16 anisotropy. At a grazing angle trilinear picks the level for the footprint's long side and blurs the short one: anisotropy is what makes a baked pattern competitive, and a finite bake cannot resolve rings magnified.",
     '',
     '| pattern | mode | RMSE magnified | RMSE minified | flicker | flicker / truth | ms/frame |',
     '|---|---|---:|---:|---:|---:|---:|',

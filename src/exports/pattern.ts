@@ -6,6 +6,3 @@ export { PATTERN_SCHEMA, GROUND_TRUTH_SCHEMA } from '../params/pattern';
 export { PATTERN_GLSL, AA_GLSL, GROUND_TRUTH_GLSL, PATTERN_SOURCES, AA_SOURCES } from '../materials/pattern/patternGlsl';
 /** `slPatternCoverage(uv, dx, dy)` for the pattern/mode selected by SL_PATTERN_* / SL_AA_* defines. */
 export { PATTERN_COVERAGE_GLSL, patternDefine, modeDefine, PATTERNS, MODES } from '../materials/pattern/patternChunk';
-/** The TypeScript twins of src/glsl/pattern and src/glsl/aa (same names, same maths). */
-export * as patternReference from '../reference/pattern/index';
-export * as aaReference from '../reference/aa/index';

@@ -13,4 +13,3 @@ export { hillsImage, hillsTexture } from '../textures/heightMap';
 export { textureFromFile, ImageFileError, IMAGE_TYPES } from '../textures/imageFile';
 export { bakePattern, bakePatternLevels, type BakeSource, type BakedLevel } from '../textures/bakePattern';
 /** The TypeScript twins of src/glsl/texture and the models of the sampler hardware (wrap, nearest, bilinear, level selection, box mip chain). */
-export * as textureReference from '../reference/texture/index';

@@ -3,34 +3,13 @@ import { PATTERN_SCHEMA } from '../params/pattern';
 import type { ParamValue } from '../params/schema';
 import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
-import type { FixedLight } from './lighting/lightUniforms';
-import type { ColorInput, FixedLightInput } from './PhongModelMaterial';
+import type { OptionsOf, ValuesOf } from '../params/types';
 import { MODES, modeDefine, PATTERN_SURFACE_GLSL, PATTERNS, patternDefine } from './pattern/patternChunk';
 
 export type PatternName = (typeof PATTERNS)[number];
 export type AntialiasMode = (typeof MODES)[number];
 
-export type PatternOptions = Partial<{
-  pattern: PatternName;
-  color1: ColorInput;
-  color2: ColorInput;
-  frequency: number;
-  width: number;
-  antialias: AntialiasMode;
-  blur: number;
-  samples: number;
-  lit: boolean;
-  emissive: ColorInput;
-  ambient: ColorInput;
-  diffuse: ColorInput;
-  specular: ColorInput;
-  shininess: number;
-  specularModel: 'blinn' | 'phong';
-  shading: 'fragment' | 'vertex';
-  space: 'view' | 'world';
-  twoSided: boolean;
-  fixedLights: FixedLightInput[];
-}>;
+export type PatternOptions = OptionsOf<typeof PATTERN_SCHEMA>;
 
 const UNIFORMS: Record<string, string> = { frequency: 'slFrequency', width: 'slWidth', blur: 'slBlur', samples: 'slSamples' };
 
@@ -41,32 +20,16 @@ const UNIFORMS: Record<string, string> = { frequency: 'slFrequency', width: 'slW
  * `lit: true` the filtered pattern is the diffuse colour of the classic lighting model
  * (the same GLSL as PhongModelMaterial, through LitMaterial).
  */
+// The options as properties (installSchemaProperties), typed from the schema.
+export interface PatternMaterial extends ValuesOf<typeof PATTERN_SCHEMA> {}
+
 export class PatternMaterial extends LitMaterial {
   declare readonly isPatternMaterial: true;
-  declare pattern: PatternName;
-  declare color1: Color;
-  declare color2: Color;
-  declare frequency: number;
-  declare width: number;
-  declare antialias: AntialiasMode;
-  declare blur: number;
-  declare samples: number;
-  declare lit: boolean;
-  declare emissive: Color;
-  declare ambient: Color;
-  declare diffuse: Color;
-  declare specular: Color;
-  declare shininess: number;
-  declare specularModel: 'blinn' | 'phong';
-  declare shading: 'fragment' | 'vertex';
-  declare space: 'view' | 'world';
-  declare twoSided: boolean;
-  declare fixedLights: FixedLight[];
 
   static readonly schema = PATTERN_SCHEMA;
 
   constructor(options: PatternOptions = {}) {
-    super('PatternMaterial', PATTERN_SCHEMA, options as Record<string, unknown>);
+    super('PatternMaterial', PATTERN_SCHEMA, options);
     Object.defineProperty(this, 'isPatternMaterial', { value: true });
   }
 
@@ -91,7 +54,8 @@ export class PatternMaterial extends LitMaterial {
 
   protected applySurfaceParam(name: string, value: ParamValue): void {
     if (name === 'color1' || name === 'color2') {
-      (this.uniforms[name === 'color1' ? 'slColor1' : 'slColor2'].value as Color).copy(value as Color);
+      // The property's Color is the uniform's value: material.color1.set(…) works in place.
+      this.uniforms[name === 'color1' ? 'slColor1' : 'slColor2'].value = value;
     } else if (name in UNIFORMS) {
       this.uniforms[UNIFORMS[name]].value = value;
     } else if (name === 'pattern') {

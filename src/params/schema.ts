@@ -35,7 +35,7 @@ export interface NumberSpec extends BaseSpec {
   exclusiveMin?: boolean;
   integer?: boolean;
   /** Slider range in the lab when it differs from [min, max]. */
-  ui?: { min: number; max: number; step?: number; log?: boolean };
+  ui?: { min: number; max: number; step?: number };
 }
 export interface EnumSpec extends BaseSpec {
   type: 'enum';

@@ -1,6 +1,6 @@
-import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openLab } from './harness/page';
+import { canvasPixels, meanDiff } from './harness/labPage';
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
 let lab: Lab;
@@ -9,15 +9,7 @@ beforeAll(async () => {
 });
 afterAll(async () => lab?.close());
 
-const shot = async () => {
-  await lab.page.waitForTimeout(500);
-  return PNG.sync.read(await lab.page.locator('.editor-view canvas').screenshot());
-};
-const meanDiff = (a: PNG, b: PNG) => {
-  let s = 0;
-  for (let i = 0; i < a.data.length; i += 4) for (let c = 0; c < 3; c++) s += Math.abs(a.data[i + c] - b.data[i + c]);
-  return s / ((a.data.length / 4) * 3);
-};
+const shot = () => canvasPixels(lab.page, 500, '.editor-view canvas');
 const edit = async (from: string, to: string) => {
   const code = lab.page.locator('.editor-code textarea');
   const text = await code.inputValue();

@@ -1,6 +1,6 @@
-import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openLab } from './harness/page';
+import { canvasPixels, litFraction, meanDiff, textOf } from './harness/labPage';
 import { presets } from '../../src/lab/pages/lighting/presets';
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
@@ -11,26 +11,8 @@ beforeAll(async () => {
 });
 afterAll(async () => lab?.close());
 
-const text = async (selector: string) => (await lab.page.locator(selector).textContent()) ?? '';
-
-async function viewportPixels(): Promise<PNG> {
-  await lab.page.waitForTimeout(400); // a few animation frames
-  return PNG.sync.read(await lab.page.locator('.lab-viewport canvas').screenshot());
-}
-
-/** Mean absolute channel difference, /255. */
-function meanDiff(a: PNG, b: PNG): number {
-  let s = 0;
-  for (let i = 0; i < a.data.length; i += 4) for (let c = 0; c < 3; c++) s += Math.abs(a.data[i + c] - b.data[i + c]);
-  return s / ((a.data.length / 4) * 3);
-}
-
-/** Fraction of pixels brighter than the background. */
-function litFraction(p: PNG): number {
-  let n = 0;
-  for (let i = 0; i < p.data.length; i += 4) if (p.data[i] + p.data[i + 1] + p.data[i + 2] > 60) n++;
-  return n / (p.data.length / 4);
-}
+const text = (selector: string) => textOf(lab.page, selector);
+const viewportPixels = () => canvasPixels(lab.page, 400);
 
 describe('the Lighting page', () => {
   it('draws the probe and both halves of the comparison', async () => {

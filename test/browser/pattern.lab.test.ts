@@ -1,8 +1,8 @@
 // The lab's Procedural page in a real browser: it draws, compares, overlays the error, loads every
 // lecture demo, and reports bad URL values as text while keeping the defaults.
-import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openLab } from './harness/page';
+import { canvasPixels, gotoHash, litFraction, textOf } from './harness/labPage';
 import { presets } from '../../src/lab/pages/procedural/presets';
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
@@ -13,21 +13,9 @@ beforeAll(async () => {
 });
 afterAll(async () => lab?.close());
 
-const text = async (selector: string) => (await lab.page.locator(selector).textContent()) ?? '';
-async function viewportPixels(wait = 500): Promise<PNG> {
-  await lab.page.waitForTimeout(wait);
-  return PNG.sync.read(await lab.page.locator('.lab-viewport canvas').screenshot());
-}
-/** Fraction of pixels brighter than the background. */
-function litFraction(p: PNG): number {
-  let n = 0;
-  for (let i = 0; i < p.data.length; i += 4) if (p.data[i] + p.data[i + 1] + p.data[i + 2] > 60) n++;
-  return n / (p.data.length / 4);
-}
-const go = async (hash: string) => {
-  await lab.page.evaluate((h) => (location.hash = h), hash);
-  await lab.page.waitForTimeout(300);
-};
+const text = (selector: string) => textOf(lab.page, selector);
+const viewportPixels = (wait = 500) => canvasPixels(lab.page, wait);
+const go = (hash: string) => gotoHash(lab.page, hash, 300);
 
 describe('the Procedural page', () => {
   it('draws the plane probe', async () => {

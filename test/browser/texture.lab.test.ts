@@ -3,6 +3,7 @@
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openLab } from './harness/page';
+import { canvasPixels, gotoHash, litFraction as litAbove, meanDiff, textOf } from './harness/labPage';
 import { presets } from '../../src/lab/pages/textures/presets';
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
@@ -13,25 +14,10 @@ beforeAll(async () => {
 });
 afterAll(async () => lab?.close());
 
-const text = async (selector: string) => (await lab.page.locator(selector).textContent()) ?? '';
-async function viewportPixels(): Promise<PNG> {
-  await lab.page.waitForTimeout(500);
-  return PNG.sync.read(await lab.page.locator('.lab-viewport canvas').screenshot());
-}
-function meanDiff(a: PNG, b: PNG): number {
-  let s = 0;
-  for (let i = 0; i < a.data.length; i += 4) for (let c = 0; c < 3; c++) s += Math.abs(a.data[i + c] - b.data[i + c]);
-  return s / ((a.data.length / 4) * 3);
-}
-function litFraction(p: PNG): number {
-  let n = 0;
-  for (let i = 0; i < p.data.length; i += 4) if (p.data[i] + p.data[i + 1] + p.data[i + 2] > 90) n++;
-  return n / (p.data.length / 4);
-}
-const goto = async (hash: string) => {
-  await lab.page.evaluate((h) => (location.hash = h), hash);
-  await lab.page.waitForTimeout(600);
-};
+const text = (selector: string) => textOf(lab.page, selector);
+const viewportPixels = () => canvasPixels(lab.page, 500);
+const litFraction = (p: PNG) => litAbove(p, 90);
+const goto = (hash: string) => gotoHash(lab.page, hash, 600);
 
 describe('the Textures page', () => {
   it("draws the plane with the lecture's comparison: no filtering | filtering", async () => {

@@ -1,16 +1,18 @@
 // The aa benchmark's page side: renders a PatternMaterial mode and the ground truth into float
 // targets, and reduces the per-pixel errors to sums the Node side combines (bench/aa.bench.ts).
+import type { Material } from 'three';
 import { PatternGroundTruthMaterial } from '../../../src/materials/pattern/PatternGroundTruthMaterial';
 import { PatternMaterial, type PatternOptions } from '../../../src/materials/PatternMaterial';
 import { patternBuildPlane, patternFootprints, patternRenderLinear, type PlaneView } from '../../../test/browser/page/scenes/patternScenes';
 import { renderer } from '../../../test/browser/page/gl';
+import { bakedPatternMaterial } from './textureBaked';
 
 export interface MeasureArgs {
   width: number;
   height: number;
   view: PlaneView;
   material: PatternOptions;
-  modes: { label: string; options: PatternOptions }[];
+  modes: AaMode[];
   truthSamples: number;
   /** Sub-pixel camera shifts; the first frame gives the RMSE, consecutive frames the flicker. */
   shifts: [number, number][];
@@ -20,6 +22,29 @@ export interface MeasureArgs {
   bins: { start: number; step: number; count: number };
   /** Also return each mode's per-pixel error (first frame), for heatmaps. */
   errorImages?: boolean;
+}
+
+/** A PatternMaterial mode, or with `baked` the pattern baked by bakePattern and sampled by TextureMaterial at that anisotropy. */
+export interface AaMode {
+  label: string;
+  options: PatternOptions;
+  baked?: number;
+}
+
+/**
+ * The material a mode draws with. 'baked' tiles one bake of two periods (128 texels per
+ * period, every mip level box-filtered) with the map's repeat, so it keeps its resolution
+ * at any frequency; rings are not periodic in uv and are baked whole, at up to 4096².
+ */
+function materialFor(m: PatternOptions, mode: AaMode) {
+  if (mode.baked === undefined) return new PatternMaterial({ ...m, ...mode.options });
+  const f = m.frequency ?? 1;
+  const periodic = m.pattern !== 'rings';
+  const pattern = { pattern: m.pattern, color1: m.color1, color2: m.color2, width: m.width, frequency: periodic ? 2 : f };
+  const bakeSize = periodic ? 256 : Math.min(4096, 2 ** Math.ceil(Math.log2(Math.max(256, 32 * f))));
+  const material = bakedPatternMaterial({ pattern, bakeSize, anisotropy: mode.baked });
+  if (periodic) material.map!.repeat.set(f / 2, f / 2);
+  return material;
 }
 
 export interface ModeSums {
@@ -42,7 +67,7 @@ export function aaMeasure(args: MeasureArgs): { modes: Record<string, ModeSums>;
   const { width, height } = args;
   const r = renderer(width, height);
   const f = args.material.frequency ?? 10;
-  const frames = (make: () => PatternGroundTruthMaterial | PatternMaterial) => {
+  const frames = (make: () => Material) => {
     const mat = make();
     const out = args.shifts.map((shift) => {
       const s = patternBuildPlane({ width, height, view: args.view, shift });
@@ -90,15 +115,15 @@ export function aaMeasure(args: MeasureArgs): { modes: Record<string, ModeSums>;
     return sums;
   };
   const modes: Record<string, ModeSums> = {};
-  for (const mode of args.modes) modes[mode.label] = reduce(frames(() => new PatternMaterial({ ...m, ...mode.options })), !!args.errorImages);
+  for (const mode of args.modes) modes[mode.label] = reduce(frames(() => materialFor(m, mode)), !!args.errorImages);
   return { modes, truth: reduce(truth, false), pixels };
 }
 
 /** Median ms per frame of a mode (gl.finish after each frame), at the given size. */
-export function aaTiming(args: { width: number; height: number; view: PlaneView; material: PatternOptions; frames: number }): number {
+export function aaTiming(args: { width: number; height: number; view: PlaneView; material: PatternOptions; mode: AaMode; frames: number }): number {
   const r = renderer(args.width, args.height);
   const s = patternBuildPlane(args);
-  const mat = new PatternMaterial(args.material);
+  const mat = materialFor(args.material, args.mode);
   s.mesh.material = mat;
   const gl = r.getContext();
   const px = new Uint8Array(4);

@@ -7,6 +7,8 @@ export interface SchemaControls {
   /** Shows a new value without firing onChange (after a preset or an undo). */
   set(name: string, value: unknown): void;
   controllers: Record<string, Controller>;
+  /** The folder of each schema `group`, to open or close them. */
+  folders: Map<string, GUI>;
 }
 
 // What a control edits: colours as sRGB hex text (THREE.Color holds linear values, and a
@@ -55,6 +57,7 @@ export function addSchemaControls(
         c = folder.add(proxy, name);
         break;
       case 'number': {
+        // lil-gui sliders are linear; options that span decades get a number box and a linear slider.
         const lo = spec.ui?.min ?? spec.min;
         const hi = spec.ui?.max ?? spec.max;
         c = lo !== undefined && hi !== undefined ? folder.add(proxy, name, lo, hi, spec.ui?.step ?? (spec.integer ? 1 : undefined)) : folder.add(proxy, name);
@@ -67,6 +70,7 @@ export function addSchemaControls(
   }
   return {
     controllers,
+    folders,
     set(name, value) {
       const spec = schema[name];
       const c = controllers[name];

@@ -36,7 +36,11 @@ export abstract class LitMaterial extends SchemaMaterial {
 
   /** The subclass's surface colour code and its uniforms. */
   protected abstract surface(): { chunks: SurfaceChunks; uniforms: Record<string, { value: unknown }> };
-  /** Whether the lighting model applies (a PatternMaterial can be unlit). */
+  /**
+   * Whether the lighting model applies (a PatternMaterial can be unlit). Also called once
+   * from initShader, before any option is stored: read options as `this.params?.x`, and
+   * set SL_LIT with setDefine when the deciding option is applied.
+   */
   protected abstract isLit(): boolean;
   /** Subclass options; lighting options are handled here. */
   protected abstract applySurfaceParam(name: string, value: ParamValue): void;

@@ -9,8 +9,10 @@ import eyeVector from '../../glsl/lighting/eyeVector.glsl?raw';
 import phongModel from '../../glsl/lighting/phongModel.glsl?raw';
 import sceneLights from '../../glsl/lighting/sceneLights.glsl?raw';
 
-/** The lighting function library, in dependency order. */
-export const LIGHTING_GLSL = [lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereIrradiance, hemisphereAmbient, eyeVector, phongModel, sceneLights].join('\n');
+/** Every lighting function file by name, in dependency order. */
+export const LIGHTING_SOURCES = { lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereIrradiance, hemisphereAmbient, eyeVector, phongModel, sceneLights };
+/** The lighting function library as one string. */
+export const LIGHTING_GLSL = Object.values(LIGHTING_SOURCES).join('\n');
 
 /**
  * What a material adds to the shared lit shader: its surface colour.

@@ -105,8 +105,8 @@ function mount(given: PageContext): () => void {
 
   const gui = createPanel(ctx.panel, 'Lighting');
   addSchemaControls(gui, PHONG_MODEL_SCHEMA, mat.values, mat.control(apply));
-  addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, page.control(apply));
-  for (const f of gui.folders.slice(4)) f.close();
+  const pageControls = addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, page.control(apply));
+  for (const group of ['Compare', 'Ambient light', 'Directional light', 'Point light', 'Spot light']) pageControls.folders.get(group)?.close();
 
   const standInDir = new Vector3();
   const stop = view.loop((t) => {

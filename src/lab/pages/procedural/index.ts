@@ -1,5 +1,4 @@
-import { AmbientLight, Color, DirectionalLight, Mesh, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, type BufferGeometry, type Material } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { AmbientLight, Color, DirectionalLight, Mesh, PlaneGeometry, Scene, SphereGeometry, type BufferGeometry, type Material } from 'three';
 import { PatternGroundTruthMaterial } from '../../../materials/pattern/PatternGroundTruthMaterial';
 import { PatternMaterial } from '../../../materials/PatternMaterial';
 import { PATTERN_SCHEMA } from '../../../params/pattern';
@@ -8,6 +7,7 @@ import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
+import { createOrbitCamera } from '../../core/orbitCamera';
 import { ErrorHeatmap } from './heatmap';
 import { presets } from './presets';
 import { PROCEDURAL_PAGE_SCHEMA } from './state';
@@ -73,9 +73,7 @@ function mount(ctx: PageContext): () => void {
   const legend = errorLegend();
   ctx.viewport.append(legend);
 
-  const camera = new PerspectiveCamera(40, 1, 0.01, 100);
-  const orbit = new OrbitControls(camera, view.canvas);
-  orbit.enableDamping = true;
+  const { camera, orbit } = createOrbitCamera(view, { near: 0.01 });
   const home = (probe: string) => {
     // The plane is seen at a grazing angle, so one frame holds magnified and minified parts.
     if (probe === 'plane') camera.position.set(0, 0.22, 0.35);
@@ -83,11 +81,7 @@ function mount(ctx: PageContext): () => void {
     orbit.target.set(0, 0, probe === 'plane' ? -0.6 : 0);
     orbit.update();
   };
-  view.onResize((w, h) => {
-    camera.aspect = w / h;
-    camera.updateProjectionMatrix();
-    heatmap.invalidate();
-  });
+  view.onResize(() => heatmap.invalidate());
 
   const scene = new Scene();
   scene.background = new Color(0x07080b);
@@ -133,20 +127,10 @@ function mount(ctx: PageContext): () => void {
   apply();
 
   const gui = createPanel(ctx.panel, 'Procedural textures');
-  const onMaterial = (name: string, value: unknown) => {
-    if (!mat.set(name, value)) return;
-    apply();
-    mat.save();
-  };
-  const onPage = (name: string, value: unknown) => {
-    if (!page.set(name, value)) return;
-    apply();
-    page.save();
-  };
-  addSchemaControls(gui, PROCEDURAL_PAGE_SCHEMA, page.values, onPage);
-  addSchemaControls(gui, PATTERN_SCHEMA, mat.values, onMaterial);
+  addSchemaControls(gui, PROCEDURAL_PAGE_SCHEMA, page.values, page.control(apply));
+  const materialControls = addSchemaControls(gui, PATTERN_SCHEMA, mat.values, mat.control(apply));
   // The lighting model's folders only matter when lit; keep them out of the way.
-  for (const f of gui.folders) if (['Material', 'Model', 'Lights'].includes(f._title)) f.close();
+  for (const group of ['Material', 'Model', 'Lights']) materialControls.folders.get(group)?.close();
 
   const stop = view.loop((t) => {
     orbit.update();

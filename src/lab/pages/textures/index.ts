@@ -71,7 +71,8 @@ function mount(given: PageContext): () => void {
   const ours = new TextureMaterial();
   const left = new TextureMaterial();
   const meshes: Record<string, Mesh> = {
-    plane: new Mesh(new PlaneGeometry(40, 40), ours),
+    // Many segments: one huge triangle clipped by the near plane loses uv precision far away.
+    plane: new Mesh(new PlaneGeometry(40, 40, 64, 64), ours),
     sphere: new Mesh(new SphereGeometry(1, 128, 64), ours),
     'height map': new Mesh(new PlaneGeometry(4, 4, 160, 160), ours),
   };
