@@ -4,7 +4,13 @@ import { execSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { findChromium } from './chromium.mjs';
 
-const found = findChromium();
+let found;
+try {
+  found = findChromium();
+} catch (e) {
+  console.error(`shading-lab: ${e.message}`);
+  process.exit(1);
+}
 if (found) process.exit(0);
 
 const isRoot = typeof process.getuid === 'function' && process.getuid() === 0;
