@@ -186,7 +186,11 @@ export function textureOverrideKeepsMap(): { before: number[]; after: number[]; 
 export function textureBakedQuad(args: { width: number; height: number; pattern: Record<string, unknown>; size: number; level: number }): EncodedPixels {
   const r = renderer(args.width, args.height);
   const map = bakePattern(args.pattern, args.size);
-  const material = new TextureMaterial({ map, lod: 'level', level: args.level, magFilter: 'nearest', minFilter: 'nearestMipmapNearest' });
+  return renderUnitQuad(r, new TextureMaterial({ map, lod: 'level', level: args.level, magFilter: 'nearest', minFilter: 'nearestMipmapNearest' }), map);
+}
+
+/** Draws `material` on a quad exactly filling the canvas (orthographic), then frees it and `map`. */
+function renderUnitQuad(r: ReturnType<typeof renderer>, material: TextureMaterial, map: Texture): EncodedPixels {
   const mesh = new Mesh(new PlaneGeometry(1, 1), material);
   mesh.position.set(0.5, 0.5, 0);
   const camera = new OrthographicCamera(0, 1, 1, 0, 0.1, 10);
@@ -228,19 +232,7 @@ export async function textureFileQuad(args: { size: number; bad?: 'type' | 'data
   } catch (e) {
     return { error: (e as Error).message, name: (e as Error).name };
   }
-  const r = renderer(args.size, args.size);
-  const material = new TextureMaterial({ map, magFilter: 'nearest', minFilter: 'nearest', ...args.material });
-  const mesh = new Mesh(new PlaneGeometry(1, 1), material);
-  mesh.position.set(0.5, 0.5, 0);
-  const camera = new OrthographicCamera(0, 1, 1, 0, 0.1, 10);
-  camera.position.set(0, 0, 1);
-  try {
-    return renderPixels(r, new Scene().add(mesh), camera);
-  } finally {
-    mesh.geometry.dispose();
-    material.dispose();
-    map.dispose();
-  }
+  return renderUnitQuad(renderer(args.size, args.size), new TextureMaterial({ map, magFilter: 'nearest', minFilter: 'nearest', ...args.material }), map);
 }
 
 /** The bundled photograph as loadPhoto gives it, drawn at level 9 (1×1: its mean colour) on an 8×8 quad. */
