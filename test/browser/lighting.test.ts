@@ -116,6 +116,15 @@ describe('any three.js mesh', () => {
     expect(a.data.some((v, i) => i % 4 === 1 && v > 40)).toBe(true);
   });
 
+  it('a morph target and a SkinnedMesh draw as the same Mesh transformed', async () => {
+    const out = await h.call<Record<string, EncodedPixels>>('renderDeformerPairs', sphere([DIRECTIONAL, POINT], {}, { camera: { position: [0.4, 0.3, 4.5], target: [0, 0, 0], fov: 45 } }));
+    const [scaled, morphed, moved, skinned] = ['scaled', 'morphed', 'moved', 'skinned'].map((k) => decodePixels(out[k]));
+    // the deformation really happened: the scaled and moved pictures differ a lot
+    expect(diffImages(scaled, moved).fractionOver(20)).toBeGreaterThan(0.05);
+    expect(diffImages(scaled, morphed).fractionOver(2)).toBeLessThan(0.002);
+    expect(diffImages(moved, skinned).fractionOver(2)).toBeLessThan(0.002);
+  });
+
   it('an RGBA colour attribute works as the RGB one', async () => {
     const out = await h.call<{ rgbPixels: EncodedPixels; rgbaPixels: EncodedPixels }>('renderRgbaVertexColors', sphere([DIRECTIONAL]));
     expect(diffImages(decodePixels(out.rgbPixels), decodePixels(out.rgbaPixels)).max).toBeLessThanOrEqual(1);

@@ -1,4 +1,4 @@
-import { AmbientLight, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, MeshPhongMaterial, PointLight, Quaternion, SpotLight, Vector3, type Material } from 'three';
+import { AmbientLight, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, Mesh, MeshPhongMaterial, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
@@ -109,4 +109,57 @@ export function renderRgbaVertexColors(spec: LightingSceneSpec) {
   rgba.mesh.geometry.setAttribute('color', new BufferAttribute(four, 4));
   const rgbaPixels = renderPixels(r, rgba.scene, rgba.camera);
   return { rgbPixels, rgbaPixels };
+}
+
+/**
+ * Deformers against plain transforms: a morph target (positions × 1.5, influence 1)
+ * against a Mesh scaled 1.5, and a SkinnedMesh whose one bone moves (0.3, 0.2, 0) against
+ * a Mesh moved there.
+ */
+export function renderDeformerPairs(spec: LightingSceneSpec) {
+  const r = renderer(spec.size, spec.size);
+  const draw = (setup: (mesh: Mesh) => Mesh) => {
+    const material = new PhongModelMaterial({ ...spec.material });
+    const s = buildLightingScene(spec, material);
+    s.scene.remove(s.mesh);
+    s.scene.add(setup(s.mesh as Mesh));
+    const pixels = renderPixels(r, s.scene, s.camera);
+    material.dispose();
+    return pixels;
+  };
+  const scaled = draw((m) => {
+    m.scale.setScalar(1.5);
+    return m;
+  });
+  const morphed = draw((m) => {
+    const g = m.geometry;
+    const p = g.getAttribute('position');
+    const target = new Float32Array(p.count * 3);
+    for (let i = 0; i < p.count * 3; i++) target[i] = (p.array as Float32Array)[i] * 1.5;
+    g.morphAttributes.position = [new BufferAttribute(target, 3)];
+    g.morphAttributes.normal = [g.getAttribute('normal').clone()];
+    const mm = new Mesh(g, m.material);
+    mm.updateMorphTargets();
+    mm.morphTargetInfluences![0] = 1;
+    return mm;
+  });
+  const moved = draw((m) => {
+    m.position.set(0.3, 0.2, 0);
+    return m;
+  });
+  const skinned = draw((m) => {
+    const g = m.geometry;
+    const n = g.getAttribute('position').count;
+    g.setAttribute('skinIndex', new BufferAttribute(new Uint16Array(n * 4), 4));
+    const weights = new Float32Array(n * 4);
+    for (let i = 0; i < n; i++) weights[i * 4] = 1;
+    g.setAttribute('skinWeight', new BufferAttribute(weights, 4));
+    const bone = new Bone();
+    const sm = new SkinnedMesh(g, m.material);
+    sm.add(bone);
+    sm.bind(new Skeleton([bone]));
+    bone.position.set(0.3, 0.2, 0);
+    return sm;
+  });
+  return { scaled, morphed, moved, skinned };
 }
