@@ -116,6 +116,14 @@ describe('any three.js mesh', () => {
     expect(a.data.some((v, i) => i % 4 === 1 && v > 40)).toBe(true);
   });
 
+  it('a BatchedMesh (instance transform and colour) draws as the same Mesh with that transform and colour', async () => {
+    const out = await h.call<{ meshPixels: EncodedPixels; batchedPixels: EncodedPixels }>('renderBatchedPair', sphere([DIRECTIONAL, POINT, { ...AMBIENT, intensity: 0.3 }]));
+    const a = decodePixels(out.meshPixels);
+    const b = decodePixels(out.batchedPixels);
+    expect(diffImages(a, b).max).toBeLessThanOrEqual(1);
+    expect(a.data.some((v, i) => i % 4 === 0 && v > 40)).toBe(true);
+  });
+
   it('a morph target and a SkinnedMesh draw as the same Mesh transformed', async () => {
     const out = await h.call<Record<string, EncodedPixels>>('renderDeformerPairs', sphere([DIRECTIONAL, POINT], {}, { camera: { position: [0.4, 0.3, 4.5], target: [0, 0, 0], fov: 45 } }));
     const [scaled, morphed, moved, skinned] = ['scaled', 'morphed', 'moved', 'skinned'].map((k) => decodePixels(out[k]));

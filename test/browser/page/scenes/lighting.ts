@@ -1,4 +1,4 @@
-import { AmbientLight, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, Mesh, MeshPhongMaterial, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
+import { AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, Mesh, MeshPhongMaterial, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
@@ -162,4 +162,29 @@ export function renderDeformerPairs(spec: LightingSceneSpec) {
     return sm;
   });
   return { scaled, morphed, moved, skinned };
+}
+
+/** A BatchedMesh with one instance (transform and colour) against the same Mesh with the colour folded into c_d and c_a. */
+export function renderBatchedPair(spec: LightingSceneSpec) {
+  const r = renderer(spec.size, spec.size);
+  const transform = new Matrix4().compose(new Vector3(-0.2, 0.1, 0), new Quaternion().setFromEuler(new Euler(-0.4, 0.2, 0.1)), new Vector3(0.8, 0.9, 0.6));
+  const tint = new Color(0.9, 0.5, 0.3);
+  const plain = new PhongModelMaterial({ ...spec.material });
+  plain.diffuse.multiply(tint);
+  plain.ambient.multiply(tint);
+  const a = buildLightingScene(spec, plain);
+  a.mesh.applyMatrix4(transform);
+  const meshPixels = renderPixels(r, a.scene, a.camera);
+
+  const batchedMaterial = new PhongModelMaterial({ ...spec.material });
+  const b = buildLightingScene(spec, batchedMaterial);
+  b.scene.remove(b.mesh);
+  const g = b.mesh.geometry;
+  const bm = new BatchedMesh(1, g.getAttribute('position').count, g.getIndex()!.count, batchedMaterial);
+  const instance = bm.addInstance(bm.addGeometry(g));
+  bm.setMatrixAt(instance, transform);
+  bm.setColorAt(instance, tint);
+  b.scene.add(bm);
+  const batchedPixels = renderPixels(r, b.scene, b.camera);
+  return { meshPixels, batchedPixels };
 }
