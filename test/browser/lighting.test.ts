@@ -79,6 +79,20 @@ describe('specular models, spaces, sides and colour sources', () => {
     expect(diffImages(view.pixels, world.pixels).max).toBeLessThanOrEqual(1);
   });
 
+  it('an orthographic camera: one eye direction for every pixel, in both spaces', async () => {
+    const ortho = { camera: { position: [0.4, 0.3, 3.2] as [number, number, number], target: [0, 0, 0] as [number, number, number], fov: 45, orthographic: 1.25 } };
+    const view = await expectMatchesReference(sphere([DIRECTIONAL, POINT], { space: 'view' }, ortho));
+    const world = await expectMatchesReference(sphere([DIRECTIONAL, POINT], { space: 'world' }, ortho));
+    expect(diffImages(view.pixels, world.pixels).max).toBeLessThanOrEqual(1);
+  });
+
+  it("'view' and 'world' agree on a non-uniformly scaled, rotated mesh (normals by the inverse transpose)", async () => {
+    const run = (space: string) => h.call<{ meshPixels: EncodedPixels; instancedPixels: EncodedPixels }>('renderInstancedPair', sphere([DIRECTIONAL, POINT], { space }));
+    const [v, w] = await Promise.all([run('view'), run('world')]);
+    expect(diffImages(decodePixels(v.meshPixels), decodePixels(w.meshPixels)).max).toBeLessThanOrEqual(1);
+    expect(diffImages(decodePixels(v.instancedPixels), decodePixels(w.instancedPixels)).max).toBeLessThanOrEqual(1);
+  });
+
   it('twoSided lights the back of a plane from the viewer’s side (|n·l|)', async () => {
     const spec: LightingSceneSpec = {
       size: 256,

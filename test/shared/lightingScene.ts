@@ -9,6 +9,7 @@ import {
   HemisphereLight,
   LinearFilter,
   Mesh,
+  OrthographicCamera,
   PerspectiveCamera,
   PlaneGeometry,
   PointLight,
@@ -41,7 +42,8 @@ export interface LightSpec {
 export interface LightingSceneSpec {
   size: number;
   geometry: { kind: 'sphere'; widthSegments: number; heightSegments: number } | { kind: 'plane' };
-  camera: { position: V3; target: V3; fov: number };
+  /** Perspective with `fov`, or orthographic with `orthographic` = half the view's height. */
+  camera: { position: V3; target: V3; fov: number; orthographic?: number };
   lights: LightSpec[];
   /** PhongModelMaterial options, JSON only (colours as numbers); `map` comes from `texture`. */
   material: Record<string, unknown>;
@@ -125,8 +127,9 @@ export function makeLight(s: LightSpec): Light {
   return light;
 }
 
-export function makeCamera(spec: LightingSceneSpec): PerspectiveCamera {
-  const camera = new PerspectiveCamera(spec.camera.fov, 1, 0.1, 50);
+export function makeCamera(spec: LightingSceneSpec): PerspectiveCamera | OrthographicCamera {
+  const h = spec.camera.orthographic;
+  const camera = h ? new OrthographicCamera(-h, h, h, -h, 0.1, 50) : new PerspectiveCamera(spec.camera.fov, 1, 0.1, 50);
   camera.position.fromArray(spec.camera.position);
   camera.lookAt(...spec.camera.target);
   camera.updateMatrixWorld(true);

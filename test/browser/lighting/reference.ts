@@ -1,7 +1,7 @@
 // The CPU side of the lighting tests: what each pixel should be, from the TypeScript twins
 // of src/glsl/lighting evaluated in world space with analytic geometry. Lights are read
 // straight from the three.js objects here, independently of the material's own uploading.
-import { Color, Vector3, Vector4, type HemisphereLight, type PointLight, type SpotLight } from 'three';
+import { Color, Vector3, Vector4, type HemisphereLight, type OrthographicCamera, type PointLight, type SpotLight } from 'three';
 import { PHONG_MODEL_SCHEMA } from '../../../src/params/lighting';
 import { validateOptions } from '../../../src/params/schema';
 import { packLights, phongColor, phongSceneLights, type LightSet, type PackedLights, type PhongOptions, type PhongSurface } from '../../../src/reference/lighting/index';
@@ -119,9 +119,16 @@ function sphereUv(p: Vec3): [number, number] {
 }
 
 function pixelRay(spec: LightingSceneSpec, camera: ReturnType<typeof makeCamera>, px: number, py: number): { origin: Vec3; dir: Vec3 } {
-  const ndc = new Vector3(((px + 0.5) / spec.size) * 2 - 1, 1 - ((py + 0.5) / spec.size) * 2, 0.5).unproject(camera);
-  const origin = v3(camera.position);
-  return { origin, dir: normalize(sub(v3(ndc), origin)) };
+  const ndc = (z: number) => v3(new Vector3(((px + 0.5) / spec.size) * 2 - 1, 1 - ((py + 0.5) / spec.size) * 2, z).unproject(camera));
+  // Through the pixel centre from the near plane to the middle of the frustum: right for both kinds of camera.
+  const near = ndc(-1);
+  return { origin: near, dir: normalize(sub(ndc(0.5), near)) };
+}
+
+/** The unit vector towards the eye at p: to the camera, or for an orthographic one its back axis everywhere. */
+function eyeAt(camera: ReturnType<typeof makeCamera>, p: Vec3): Vec3 {
+  if ((camera as OrthographicCamera).isOrthographicCamera) return normalize(v3(new Vector3(0, 0, 1).transformDirection(camera.matrixWorld)));
+  return normalize(sub(v3(camera.position), p));
 }
 
 /** Per-fragment reference: the model at each pixel centre on the analytic surface. */
@@ -132,7 +139,6 @@ export function fragmentReference(spec: LightingSceneSpec): Reference {
   const srgb8 = new Uint8Array(size * size * 3);
   const mask = new Uint8Array(size * size);
   const camera = makeCamera(spec);
-  const eye = v3(camera.position);
   for (let py = 0; py < size; py++) {
     for (let px = 0; px < size; px++) {
       const { origin, dir } = pixelRay(spec, camera, px, py);
@@ -157,7 +163,7 @@ export function fragmentReference(spec: LightingSceneSpec): Reference {
         interior = t > 0 && Math.abs(p[0]) < 0.96 && Math.abs(p[1]) < 0.96;
       }
       if (!interior) continue;
-      const e = normalize(sub(eye, p));
+      const e = eyeAt(camera, p);
       const terms = phongSceneLights(surface, lights, p, n, e, options);
       let tint: Vec3 = [1, 1, 1];
       if (spec.vertexColors) tint = mul(tint, add([0.5, 0.5, 0.5], scale(p, 0.5)));
@@ -179,7 +185,6 @@ export function vertexReference(spec: LightingSceneSpec): Reference {
   const { surface, options } = materialOf(spec);
   const lights = worldLights(spec);
   const camera = makeCamera(spec);
-  const eye = v3(camera.position);
   const g = makeGeometry(spec);
   const pos = g.getAttribute('position');
   const nor = g.getAttribute('normal');
@@ -189,7 +194,7 @@ export function vertexReference(spec: LightingSceneSpec): Reference {
   const vertex = Array.from({ length: pos.count }, (_, i) => {
     const p: Vec3 = [pos.getX(i), pos.getY(i), pos.getZ(i)];
     const n = normalize([nor.getX(i), nor.getY(i), nor.getZ(i)]);
-    const terms = phongSceneLights(surface, lights, p, n, normalize(sub(eye, p)), options);
+    const terms = phongSceneLights(surface, lights, p, n, eyeAt(camera, p), options);
     const tint: Vec3 = col ? [col.getX(i), col.getY(i), col.getZ(i)] : [1, 1, 1];
     const clip = new Vector4(p[0], p[1], p[2], 1).applyMatrix4(vp);
     return { color: phongColor(terms, tint), x: ((clip.x / clip.w + 1) / 2) * size, y: ((1 - clip.y / clip.w) / 2) * size, z: clip.z / clip.w, w: clip.w };
