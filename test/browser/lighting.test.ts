@@ -153,6 +153,18 @@ describe('any three.js mesh', () => {
   });
 });
 
+describe('output: tone mapping and colour space exactly as three’s own materials', () => {
+  for (const [toneMapping, outputColorSpace] of [['none', 'srgb'], ['aces', 'srgb'], ['agx', 'srgb'], ['neutral', 'linear'], ['reinhard', 'linear']]) {
+    it(`${toneMapping} tone mapping, ${outputColorSpace} output: emissive equals MeshBasicMaterial within 1/255`, async () => {
+      const out = await h.call<{ ours: EncodedPixels; three: EncodedPixels }>('renderEmissiveVsBasic', { size: 64, toneMapping, outputColorSpace, colors: [0xff8040, 0x3366cc, 0xffffff, 0x20a060] });
+      const ours = decodePixels(out.ours);
+      const three = decodePixels(out.three);
+      expect(diffImages(ours, three).max).toBeLessThanOrEqual(1);
+      expect(new Set(Array.from(ours.data.filter((_, i) => i % 4 === 0))).size).toBeGreaterThan(2);
+    });
+  }
+});
+
 describe('fixedLights: lights owned by the material', () => {
   const at = (position: [number, number, number], frame: 'view' | 'world') =>
     sphere([], { fixedLights: [{ type: 'directional', frame, direction: [0.3, 0.6, 1], intensity: 1 }, { type: 'point', frame, position: [1, 1, 2], intensity: 2, decay: 1 }] }, {

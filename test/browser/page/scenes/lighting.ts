@@ -1,4 +1,4 @@
-import { AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, Matrix4, Mesh, MeshPhongMaterial, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
+import { ACESFilmicToneMapping, AgXToneMapping, AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, LinearSRGBColorSpace, LinearToneMapping, Matrix4, Mesh, MeshBasicMaterial, MeshPhongMaterial, NeutralToneMapping, NoToneMapping, OrthographicCamera, PlaneGeometry, ReinhardToneMapping, Scene, SRGBColorSpace, type ToneMapping, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
@@ -187,4 +187,36 @@ export function renderBatchedPair(spec: LightingSceneSpec) {
   b.scene.add(bm);
   const batchedPixels = renderPixels(r, b.scene, b.camera);
   return { meshPixels, batchedPixels };
+}
+
+/**
+ * Output path: PhongModelMaterial with only an emissive colour against MeshBasicMaterial of
+ * that colour, under a given tone mapping and output colour space — both must leave the
+ * shader through three's tonemapping and colorspace chunks alike.
+ */
+export function renderEmissiveVsBasic(args: { size: number; toneMapping: string; outputColorSpace: string; colors: number[] }) {
+  const r = renderer(args.size, args.size);
+  const mappings: Record<string, ToneMapping> = { none: NoToneMapping, linear: LinearToneMapping, reinhard: ReinhardToneMapping, aces: ACESFilmicToneMapping, agx: AgXToneMapping, neutral: NeutralToneMapping };
+  r.toneMapping = mappings[args.toneMapping];
+  r.toneMappingExposure = 1.3;
+  r.outputColorSpace = args.outputColorSpace === 'linear' ? LinearSRGBColorSpace : SRGBColorSpace;
+  const draw = (make: (c: Color) => Material) => {
+    const scene = new Scene();
+    const n = args.colors.length;
+    args.colors.forEach((hex, i) => {
+      // Emissive values above 1 so tone mapping has something to do.
+      const quad = new Mesh(new PlaneGeometry(2 / n, 2), make(new Color(hex).multiplyScalar(1.6)));
+      quad.position.x = -1 + (2 / n) * (i + 0.5);
+      scene.add(quad);
+    });
+    const camera = new OrthographicCamera(-1, 1, 1, -1, 0.1, 10);
+    camera.position.z = 1;
+    return renderPixels(r, scene, camera);
+  };
+  const ours = draw((c) => new PhongModelMaterial({ emissive: c, ambient: 0, diffuse: 0, specular: 0 }));
+  const three = draw((c) => new MeshBasicMaterial({ color: c }));
+  r.toneMapping = NoToneMapping;
+  r.toneMappingExposure = 1;
+  r.outputColorSpace = SRGBColorSpace;
+  return { ours, three };
 }
