@@ -1,4 +1,4 @@
-import { ACESFilmicToneMapping, AgXToneMapping, AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, LinearSRGBColorSpace, LinearToneMapping, Matrix4, Mesh, MeshBasicMaterial, MeshPhongMaterial, NeutralToneMapping, NoToneMapping, OrthographicCamera, PlaneGeometry, ReinhardToneMapping, Scene, SRGBColorSpace, type ToneMapping, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
+import { ACESFilmicToneMapping, AgXToneMapping, AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, LinearSRGBColorSpace, LinearToneMapping, Matrix4, Mesh, MeshBasicMaterial, MeshPhongMaterial, NeutralToneMapping, NoToneMapping, OrthographicCamera, PlaneGeometry, ReinhardToneMapping, Scene, SRGBColorSpace, type BufferGeometry, type Object3D, type ToneMapping, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
@@ -72,13 +72,17 @@ export function programCountAfterModelChange(spec: LightingSceneSpec) {
 }
 
 /**
- * The same sphere drawn twice: as an InstancedMesh whose instance has a transform and a
- * colour, and as a plain Mesh with that transform and the colour folded into c_d and c_a.
+ * The same sphere drawn twice: by `instanced` (given the geometry, a material, the instance's
+ * transform and colour), and as a plain Mesh with that transform and the colour folded into
+ * c_d and c_a.
  */
-export function renderInstancedPair(spec: LightingSceneSpec) {
+function renderAgainstPlainMesh(
+  spec: LightingSceneSpec,
+  transform: Matrix4,
+  tint: Color,
+  instanced: (geometry: BufferGeometry, material: PhongModelMaterial, transform: Matrix4, tint: Color) => Object3D,
+) {
   const r = renderer(spec.size, spec.size);
-  const transform = new Matrix4().compose(new Vector3(0.2, -0.1, 0), new Quaternion().setFromEuler(new Euler(0.3, 0.5, 0)), new Vector3(0.9, 0.6, 0.8));
-  const tint = new Color(0.4, 0.9, 0.6);
   const plain = new PhongModelMaterial({ ...spec.material });
   plain.diffuse.multiply(tint);
   plain.ambient.multiply(tint);
@@ -86,15 +90,23 @@ export function renderInstancedPair(spec: LightingSceneSpec) {
   a.mesh.applyMatrix4(transform);
   const meshPixels = renderPixels(r, a.scene, a.camera);
 
-  const instanced = new PhongModelMaterial({ ...spec.material });
-  const b = buildLightingScene(spec, instanced);
+  const material = new PhongModelMaterial({ ...spec.material });
+  const b = buildLightingScene(spec, material);
   b.scene.remove(b.mesh);
-  const im = new InstancedMesh(b.mesh.geometry, instanced, 1);
-  im.setMatrixAt(0, transform);
-  im.setColorAt(0, tint);
-  b.scene.add(im);
-  const instancedPixels = renderPixels(r, b.scene, b.camera);
-  return { meshPixels, instancedPixels };
+  b.scene.add(instanced(b.mesh.geometry, material, transform, tint));
+  return { meshPixels, otherPixels: renderPixels(r, b.scene, b.camera) };
+}
+
+/** An InstancedMesh whose one instance has a transform and a colour, against the plain Mesh. */
+export function renderInstancedPair(spec: LightingSceneSpec) {
+  const transform = new Matrix4().compose(new Vector3(0.2, -0.1, 0), new Quaternion().setFromEuler(new Euler(0.3, 0.5, 0)), new Vector3(0.9, 0.6, 0.8));
+  const { meshPixels, otherPixels } = renderAgainstPlainMesh(spec, transform, new Color(0.4, 0.9, 0.6), (g, m, t, c) => {
+    const im = new InstancedMesh(g, m, 1);
+    im.setMatrixAt(0, t);
+    im.setColorAt(0, c);
+    return im;
+  });
+  return { meshPixels, instancedPixels: otherPixels };
 }
 
 /** A colour attribute with alpha (vertexAlphas in three) against the same colours without it. */
@@ -164,29 +176,17 @@ export function renderDeformerPairs(spec: LightingSceneSpec) {
   return { scaled, morphed, moved, skinned };
 }
 
-/** A BatchedMesh with one instance (transform and colour) against the same Mesh with the colour folded into c_d and c_a. */
+/** A BatchedMesh with one instance (transform and colour) against the plain Mesh. */
 export function renderBatchedPair(spec: LightingSceneSpec) {
-  const r = renderer(spec.size, spec.size);
   const transform = new Matrix4().compose(new Vector3(-0.2, 0.1, 0), new Quaternion().setFromEuler(new Euler(-0.4, 0.2, 0.1)), new Vector3(0.8, 0.9, 0.6));
-  const tint = new Color(0.9, 0.5, 0.3);
-  const plain = new PhongModelMaterial({ ...spec.material });
-  plain.diffuse.multiply(tint);
-  plain.ambient.multiply(tint);
-  const a = buildLightingScene(spec, plain);
-  a.mesh.applyMatrix4(transform);
-  const meshPixels = renderPixels(r, a.scene, a.camera);
-
-  const batchedMaterial = new PhongModelMaterial({ ...spec.material });
-  const b = buildLightingScene(spec, batchedMaterial);
-  b.scene.remove(b.mesh);
-  const g = b.mesh.geometry;
-  const bm = new BatchedMesh(1, g.getAttribute('position').count, g.getIndex()!.count, batchedMaterial);
-  const instance = bm.addInstance(bm.addGeometry(g));
-  bm.setMatrixAt(instance, transform);
-  bm.setColorAt(instance, tint);
-  b.scene.add(bm);
-  const batchedPixels = renderPixels(r, b.scene, b.camera);
-  return { meshPixels, batchedPixels };
+  const { meshPixels, otherPixels } = renderAgainstPlainMesh(spec, transform, new Color(0.9, 0.5, 0.3), (g, m, t, c) => {
+    const bm = new BatchedMesh(1, g.getAttribute('position').count, g.getIndex()!.count, m);
+    const instance = bm.addInstance(bm.addGeometry(g));
+    bm.setMatrixAt(instance, t);
+    bm.setColorAt(instance, c);
+    return bm;
+  });
+  return { meshPixels, batchedPixels: otherPixels };
 }
 
 /**
