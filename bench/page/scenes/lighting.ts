@@ -1,17 +1,7 @@
-import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, WebGLRenderer, type Material } from 'three';
+import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, type Material } from 'three';
 import { PhongModelMaterial } from '../../../src/materials/PhongModelMaterial';
+import { renderer } from '../../../test/browser/page/gl';
 
-let renderer: WebGLRenderer | null = null;
-function rendererOf(size: number): WebGLRenderer {
-  if (!renderer) {
-    const canvas = document.createElement('canvas');
-    document.body.appendChild(canvas);
-    renderer = new WebGLRenderer({ canvas, antialias: false });
-  }
-  renderer.setPixelRatio(1);
-  renderer.setSize(size, size, false);
-  return renderer;
-}
 
 export interface LightingBenchArgs {
   material: 'fragment' | 'vertex' | 'fragment, unrolled' | 'MeshPhongMaterial';
@@ -25,7 +15,7 @@ export interface LightingBenchArgs {
  * Each frame ends with a 1-pixel readPixels, so the time includes the GPU's work.
  */
 export function lightingFrameTimes(a: LightingBenchArgs): number[] {
-  const r = rendererOf(a.size);
+  const r = renderer(a.size, a.size);
   const gl = r.getContext();
   const scene = new Scene();
   scene.background = new Color(0x000000);
