@@ -1,4 +1,4 @@
-import { Color, DoubleSide, FrontSide, Texture } from 'three';
+import { Color, DataTexture, DoubleSide, FrontSide, PerspectiveCamera, PointLight, Scene, Texture } from 'three';
 import { describe, expect, it } from 'vitest';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { OptionError } from '../../src/params/schema';
@@ -71,6 +71,37 @@ describe('PhongModelMaterial options', () => {
     c.diffuse = new Color(0);
     expect(m.diffuse.getHex()).toBe(0x336699);
     expect(c.uniforms.slDiffuse).not.toBe(m.uniforms.slDiffuse);
+    expect(c.uniforms.slLightData.value).not.toBe(m.uniforms.slLightData.value);
+    expect((c.uniforms.slLightData.value as DataTexture).image.data).not.toBe((m.uniforms.slLightData.value as DataTexture).image.data);
+  });
+
+  it('the lights are re-uploaded only when one changed, and their texture goes with dispose()', () => {
+    const m = new PhongModelMaterial();
+    const scene = new Scene();
+    const light = new PointLight(0xffffff, 2, 10, 1.5);
+    light.position.set(1, 2, 3);
+    scene.add(light);
+    const camera = new PerspectiveCamera();
+    let frame = 0;
+    const draw = () => {
+      scene.updateMatrixWorld();
+      camera.updateMatrixWorld();
+      m.onBeforeRender({ info: { render: { frame: ++frame } } } as never, scene, camera);
+    };
+    const data = m.uniforms.slLightData.value as DataTexture;
+    draw();
+    expect(m.uniforms.slLightCount.value).toBe(1);
+    expect(Array.from((data.image.data as Float32Array).subarray(0, 8))).toEqual([1, 2, 3, 1.5, 2, 2, 2, 0.1].map(Math.fround));
+    const uploaded = data.version;
+    draw();
+    expect(data.version).toBe(uploaded);
+    light.position.x = 4;
+    draw();
+    expect(data.version).toBe(uploaded + 1);
+    let disposed = false;
+    data.addEventListener('dispose', () => (disposed = true));
+    m.dispose();
+    expect(disposed).toBe(true);
   });
 });
 

@@ -1,30 +1,38 @@
-// sceneLights — three.js's lights (and the material's fixed lights) as uniforms with a live
+// sceneLights — three.js's lights (and the material's fixed lights) as data with a live
 // count, so adding, removing or hiding a light never needs a new program (three's own
 // materials recompile on every change of light count: three.js issue 20304).
-// Directional, point and spot lights share one packed form and one loop:
-//   position.w = 0: a direction towards the light (unit), else a position (w = 1);
-//   falloff = (1/cut-off distance, decay, spot scale, spot offset); lights without a cut-off
-//   get 0, non-spots a cone that lets everything through, directional lights a decay of 0,
-//   so every kind runs the same code with no branch and no division but one. Ambient and hemisphere lights arrive folded (hemisphereAmbient).
+// Directional, point and spot lights share one packed form and one loop. Each light is one
+// row of three RGBA float texels in slLightData:
+//   0: xyz a position, or for a directional light the unit direction towards it;
+//      w the decay (≥ 0), or −1 for a directional light (its d is 1, so no falloff);
+//   1: rgb the colour × intensity; a 1/cut-off distance, 0 for none;
+//   2: xyz the spot axis × the cone's scale, w its offset (0 and 1 for a light with no cone),
+// so every kind runs the same code with no branch and no division but one. Ambient and
+// hemisphere lights arrive folded (hemisphereAmbient).
+// Why a texture and not uniform arrays: a uniform array read at a loop index is a per-pixel
+// gather on CPU renderers (SwiftShader, WebGL without a GPU), a texel fetch is one load per
+// texel; on GPUs both are cheap.
 // Positions and directions are already in the lighting space (view or world).
 // With SL_UNROLLED_LIGHTS the count is compiled in instead (the material's lightLoop:
 // 'unrolled'), as three does it: faster per pixel where loops are dear, a program per count.
 uniform vec3 slAmbientLight;
 uniform mat3 slHemisphereGradient;
-uniform vec4 slLightPosition[SL_MAX_LIGHTS];
-uniform vec3 slLightColor[SL_MAX_LIGHTS];
-uniform vec3 slLightAxis[SL_MAX_LIGHTS];
-uniform vec4 slLightFalloff[SL_MAX_LIGHTS];
+uniform highp sampler2D slLightData;
 uniform int slLightCount;
 
 // One packed light's share at point p (unit normal n, unit eye vector e), added to the sums.
-void phongPackedLight(inout LightSums sums, vec4 position, vec3 color, vec3 axis, vec4 falloff, vec3 p, vec3 n, vec3 e, float shininess) {
-  vec3 toLight = position.xyz - p * position.w;
+void phongPackedLight(inout LightSums sums, vec4 position, vec4 colorCutoff, vec4 spot, vec3 p, vec3 n, vec3 e, float shininess) {
+  vec3 toLight = position.xyz - p * step(0.0, position.w);
   float d2 = dot(toLight, toLight);
   float invD = inversesqrt(d2);
   vec3 l = toLight * invD;
-  float k = distanceAttenuation(d2 * invD, falloff.x, falloff.y) * spotAttenuation(dot(l, axis), falloff.z, falloff.w);
-  phongLight(sums, n, l, e, color * k, shininess);
+  float k = distanceAttenuation(d2 * invD, colorCutoff.a, position.w) * spotAttenuation(dot(l, spot.xyz), 1.0, spot.w);
+  phongLight(sums, n, l, e, colorCutoff.rgb * k, shininess);
+}
+
+// Light number i of slLightData.
+void phongLightSlot(inout LightSums sums, int i, vec3 p, vec3 n, vec3 e, float shininess) {
+  phongPackedLight(sums, texelFetch(slLightData, ivec2(0, i), 0), texelFetch(slLightData, ivec2(1, i), 0), texelFetch(slLightData, ivec2(2, i), 0), p, n, e, shininess);
 }
 
 // The whole model at point p with unit normal n and unit eye vector e.
@@ -33,12 +41,17 @@ PhongTerms phongSceneLights(PhongSurface s, vec3 p, vec3 n, vec3 e) {
 #ifdef SL_UNROLLED_LIGHTS
   #pragma unroll_loop_start
   for ( int i = 0; i < SL_UNROLLED_LIGHT_COUNT; i ++ ) {
-    phongPackedLight(sums, slLightPosition[ i ], slLightColor[ i ], slLightAxis[ i ], slLightFalloff[ i ], p, n, e, s.shininess);
+    phongLightSlot(sums, UNROLLED_LOOP_INDEX, p, n, e, s.shininess);
   }
   #pragma unroll_loop_end
 #else
-  for (int i = 0; i < slLightCount; i++) {
-    phongPackedLight(sums, slLightPosition[i], slLightColor[i], slLightAxis[i], slLightFalloff[i], p, n, e, s.shininess);
+  // do … while, not for: SwiftShader runs a loop body once more than the loop iterates when
+  // the test comes first (a last pass with every pixel masked off, but paid for).
+  if (slLightCount > 0) {
+    int i = 0;
+    do {
+      phongLightSlot(sums, i, p, n, e, s.shininess);
+    } while (++i < slLightCount);
   }
 #endif
   return phongTerms(s, sums);

@@ -1,4 +1,4 @@
-import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type WebGLRenderer } from 'three';
+import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type Texture, type WebGLRenderer } from 'three';
 import type { ParamValue, Schema } from '../../params/schema';
 import { SchemaMaterial } from '../SchemaMaterial';
 import { createLightUniforms, LIGHT_DEFINES, lightSet, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
@@ -91,6 +91,11 @@ export abstract class LitMaterial extends SchemaMaterial {
     } else if (name !== 'fixedLights') {
       this.applySurfaceParam(name, value);
     }
+  }
+
+  override dispose(): void {
+    (this.uniforms.slLightData.value as Texture).dispose();
+    super.dispose();
   }
 
   override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {

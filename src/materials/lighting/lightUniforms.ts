@@ -1,9 +1,11 @@
 import {
   Color,
+  DataTexture,
+  FloatType,
   Matrix3,
   Matrix4,
+  RGBAFormat,
   Vector3,
-  Vector4,
   type AmbientLight,
   type Camera,
   type DirectionalLight,
@@ -14,19 +16,18 @@ import {
   type SpotLight,
 } from 'three';
 import { MAX_LIGHTS } from '../../params/lighting';
-import { packLights, type LightSet } from '../../reference/lighting/packLights';
+import { PACKED_LIGHT_FLOATS, packLights, writeLightTexels, type LightSet } from '../../reference/lighting/packLights';
 import type { Vec3 } from '../../reference/vec3';
 
-/** The uniforms src/glsl/lighting/sceneLights.glsl reads, with fixed-size arrays. */
+/** The uniforms src/glsl/lighting/sceneLights.glsl reads; the lights are rows of slLightData. */
 export function createLightUniforms() {
-  const fill = <T>(make: () => T): T[] => Array.from({ length: MAX_LIGHTS }, make);
+  // RGBA float texels read with texelFetch only: no filtering, no mip-maps, no colour space.
+  const lightData = new DataTexture(new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS), PACKED_LIGHT_FLOATS / 4, MAX_LIGHTS, RGBAFormat, FloatType);
+  lightData.needsUpdate = true;
   return {
     slAmbientLight: { value: new Color(0, 0, 0) },
     slHemisphereGradient: { value: new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0) },
-    slLightPosition: { value: fill(() => new Vector4()) },
-    slLightColor: { value: fill(() => new Color()) },
-    slLightAxis: { value: fill(() => new Vector3()) },
-    slLightFalloff: { value: fill(() => new Vector4()) },
+    slLightData: { value: lightData },
     slLightCount: { value: 0 },
   };
 }
@@ -65,6 +66,7 @@ export function sceneLightsFor(scene: Object3D, camera: Camera, frame: number): 
 }
 
 let warned = false;
+const _scratch = new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS);
 const IDENTITY = new Matrix4();
 const _m = new Matrix4();
 const _a = new Vector3();
@@ -123,13 +125,16 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet): number {
   }
   u.slAmbientLight.value.setRGB(...packed.ambient);
   u.slHemisphereGradient.value.fromArray(packed.hemisphereGradient);
-  const n = Math.min(packed.lights.length, MAX_LIGHTS);
-  for (let i = 0; i < n; i++) {
-    const L = packed.lights[i];
-    u.slLightPosition.value[i].fromArray(L.position);
-    u.slLightColor.value[i].setRGB(...L.color);
-    u.slLightAxis.value[i].fromArray(L.axis);
-    u.slLightFalloff.value[i].fromArray(L.falloff);
+  const texture = u.slLightData.value;
+  const data = texture.image.data as Float32Array;
+  _scratch.set(data);
+  const n = writeLightTexels(packed.lights, data);
+  // Upload only when a light changed: static scenes cost nothing per frame.
+  for (let i = 0; i < n * PACKED_LIGHT_FLOATS; i++) {
+    if (data[i] !== _scratch[i]) {
+      texture.needsUpdate = true;
+      break;
+    }
   }
   u.slLightCount.value = n;
   return n;

@@ -12,14 +12,18 @@ export interface LightSet {
   spot: { position: Vec3; direction: Vec3; color: Vec3; distance: number; decay: number; coneCos: number; penumbraCos: number }[];
 }
 
-/** One directional, point or spot light in the shader's shared form (see sceneLights.glsl). */
+/** One directional, point or spot light in the shader's shared form: its three texels (see sceneLights.glsl). */
 export interface PackedLight {
+  /** xyz position, or unit direction towards a directional light; w decay, or −1 for directional. */
   position: readonly [number, number, number, number];
-  color: Vec3;
-  axis: Vec3;
-  /** (1/cut-off or 0, decay, spot scale, spot offset): see sceneLights.glsl. */
-  falloff: readonly [number, number, number, number];
+  /** rgb colour × intensity; a 1/cut-off distance (0: none). */
+  colorCutoff: readonly [number, number, number, number];
+  /** xyz spot axis × cone scale; w cone offset (NO_SPOT for a light with no cone). */
+  spot: readonly [number, number, number, number];
 }
+
+/** Floats per packed light: three RGBA texels. */
+export const PACKED_LIGHT_FLOATS = 12;
 
 /** What src/glsl/lighting/sceneLights.glsl receives. */
 export interface PackedLights {
@@ -39,15 +43,26 @@ export function packLights(set: LightSet): PackedLights {
     // column j of the outer product half ⊗ up is half · up[j]
     for (let j = 0; j < 3; j++) for (let i = 0; i < 3; i++) g[j * 3 + i] += half[i] * up[j];
   }
+  const noSpot = [0, 0, 0, NO_SPOT[1]] as const;
   const lights: PackedLight[] = [
-    ...set.directional.map((d) => ({ position: [...normalize(d.direction), 0] as const, color: d.color, axis: [0, 0, 1] as Vec3, falloff: [0, 0, ...NO_SPOT] as const })),
-    ...set.point.map((p) => ({ position: [...p.position, 1] as const, color: p.color, axis: [0, 0, 1] as Vec3, falloff: [inverseCutoff(p.distance), p.decay, ...NO_SPOT] as const })),
-    ...set.spot.map((s) => ({
-      position: [...s.position, 1] as const,
-      color: s.color,
-      axis: normalize(s.direction),
-      falloff: [inverseCutoff(s.distance), s.decay, ...spotScaleOffset(s.coneCos, s.penumbraCos)] as const,
-    })),
+    ...set.directional.map((d) => ({ position: [...normalize(d.direction), -1] as const, colorCutoff: [...d.color, 0] as const, spot: noSpot })),
+    ...set.point.map((p) => ({ position: [...p.position, p.decay] as const, colorCutoff: [...p.color, inverseCutoff(p.distance)] as const, spot: noSpot })),
+    ...set.spot.map((s) => {
+      const [spotScale, spotOffset] = spotScaleOffset(s.coneCos, s.penumbraCos);
+      return { position: [...s.position, s.decay] as const, colorCutoff: [...s.color, inverseCutoff(s.distance)] as const, spot: [...scale(normalize(s.direction), spotScale), spotOffset] as const };
+    }),
   ];
   return { ambient, hemisphereGradient: g, lights };
+}
+
+/** Writes lights into rows of three RGBA texels, as slLightData holds them; returns how many fitted. */
+export function writeLightTexels(lights: readonly PackedLight[], out: Float32Array): number {
+  const n = Math.min(lights.length, Math.floor(out.length / PACKED_LIGHT_FLOATS));
+  for (let i = 0; i < n; i++) {
+    const L = lights[i];
+    out.set(L.position, i * PACKED_LIGHT_FLOATS);
+    out.set(L.colorCutoff, i * PACKED_LIGHT_FLOATS + 4);
+    out.set(L.spot, i * PACKED_LIGHT_FLOATS + 8);
+  }
+  return n;
 }

@@ -8,12 +8,13 @@ import { spotAttenuation } from './spotAttenuation';
 /** Twin of phongPackedLight in src/glsl/lighting/sceneLights.glsl. */
 export function phongPackedLight(sums: LightSums, L: PackedLight, p: Vec3, n: Vec3, e: Vec3, shininess: number, o: PhongOptions): LightSums {
   const [x, y, z, w] = L.position;
-  const toLight = sub([x, y, z], scale(p, w));
+  const toLight = sub([x, y, z], scale(p, w >= 0 ? 1 : 0));
   const d = length(toLight);
   const l = scale(toLight, 1 / d);
-  const [invCutoff, decay, spotScale, spotOffset] = L.falloff;
-  const k = distanceAttenuation(d, invCutoff, decay) * spotAttenuation(dot(l, L.axis), spotScale, spotOffset);
-  return phongLight(sums, n, l, e, scale(L.color, k), shininess, o);
+  const [r, g, b, invCutoff] = L.colorCutoff;
+  const [sx, sy, sz, spotOffset] = L.spot;
+  const k = distanceAttenuation(d, invCutoff, w) * spotAttenuation(dot(l, [sx, sy, sz]), 1, spotOffset);
+  return phongLight(sums, n, l, e, scale([r, g, b], k), shininess, o);
 }
 
 /** Twin of phongSceneLights in src/glsl/lighting/sceneLights.glsl. */
