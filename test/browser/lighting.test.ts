@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
 import { compare, diffImages } from './lighting/compare';
 import { fragmentReference, vertexReference } from './lighting/reference';
-import type { LightingSceneSpec, LightSpec } from '../shared/lightingScene';
+import type { LightingSceneSpec, LightSpec, V3 } from '../shared/lightingScene';
 
 // GPU pixels against the TypeScript twins: within 2/255 per channel on ≥ 99% of the probe's interior.
 const TOLERANCE = 2;
@@ -225,6 +225,20 @@ describe('three.js lights never rebuild the program', () => {
     expect(counts['add a point light']).toBeGreaterThan(counts.start);
     // back to a count seen before: the cached program is reused
     expect(counts['show it again']).toBe(counts['hide first light']);
+  });
+
+  it('the pixels follow the lights: hidden, all hidden, moved, shown again — as a fresh render of each', async () => {
+    const start = [AMBIENT, DIRECTIONAL, POINT];
+    const steps = [
+      start,
+      [AMBIENT, { ...DIRECTIONAL, visible: false }, POINT],
+      [AMBIENT, { ...DIRECTIONAL, visible: false }, { ...POINT, visible: false }],
+      [AMBIENT, DIRECTIONAL, { ...POINT, position: [-1.5, 0.5, 2] as V3, intensity: 3 }],
+    ];
+    const { inPlace, fresh } = await h.call<{ inPlace: EncodedPixels[]; fresh: EncodedPixels[] }>('renderLightSteps', { spec: sphere(start), steps });
+    inPlace.forEach((pixels, i) => expect(diffImages(decodePixels(pixels), decodePixels(fresh[i])).max, `step ${i}`).toBe(0));
+    // and the steps do differ from each other
+    expect(diffImages(decodePixels(inPlace[1]), decodePixels(inPlace[2])).max).toBeGreaterThan(20);
   });
 
   it('an option that needs another program does get one', async () => {

@@ -97,4 +97,27 @@ describe('packed lights', () => {
       for (let i = 0; i < 3; i++) expect(folded[i]).toBeCloseTo(sum[i], 12);
     }
   });
+
+  it('the black light in row 0 (no lights) adds exactly nothing, whatever the options', async () => {
+    const { BLACK_LIGHT, phongPackedLight } = await import('../../src/reference/lighting/index');
+    const sums = { ambient: [0.1, 0.2, 0.3] as Vec3, diffuse: [0.4, 0.5, 0.6] as Vec3, specular: [0.7, 0.8, 0.9] as Vec3 };
+    for (const p of [[0, 0, 0], [0.3, -2, -5], [0, 0, 1]] as Vec3[])
+      for (const n of [[0, 0, 1], normalize([1, -1, 0.2]), [0, 0, -1]] as Vec3[])
+        for (const specularModel of ['blinn', 'phong'] as const)
+          for (const twoSided of [false, true]) {
+            const out = phongPackedLight(sums, BLACK_LIGHT, p, n, normalize([0.2, 0.1, 1]), 30, { specularModel, twoSided });
+            expect(out).toEqual(sums);
+          }
+  });
+
+  it('writeLightTexels writes three texels a light, and the black light when there is none', async () => {
+    const { BLACK_LIGHT, packLights, writeLightTexels } = await import('../../src/reference/lighting/index');
+    const out = new Float32Array(24).fill(7);
+    expect(writeLightTexels([], out)).toBe(0);
+    expect(Array.from(out.subarray(0, 12))).toEqual([...BLACK_LIGHT.position, ...BLACK_LIGHT.colorCutoff, ...BLACK_LIGHT.spot]);
+    const { lights } = packLights({ ambient: [0, 0, 0], hemisphere: [], directional: [{ direction: [0, 2, 0], color: [1, 2, 3] }], point: [{ position: [4, 5, 6], color: [1, 1, 1], distance: 8, decay: 2 }], spot: [] });
+    expect(writeLightTexels([...lights, ...lights], out)).toBe(2);
+    // a unit direction with w −1; a position with w = decay and a = 1/distance; both without a cone
+    expect(Array.from(out)).toEqual([0, 1, 0, -1, 1, 2, 3, 0, 0, 0, 0, 1, 4, 5, 6, 2, 1, 1, 1, 0.125, 0, 0, 0, 1]);
+  });
 });

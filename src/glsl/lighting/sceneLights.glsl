@@ -46,13 +46,13 @@ PhongTerms phongSceneLights(PhongSurface s, vec3 p, vec3 n, vec3 e) {
   #pragma unroll_loop_end
 #else
   // do … while, not for: SwiftShader runs a loop body once more than the loop iterates when
-  // the test comes first (a last pass with every pixel masked off, but paid for).
-  if (slLightCount > 0) {
-    int i = 0;
-    do {
-      phongLightSlot(sums, i, p, n, e, s.shininess);
-    } while (++i < slLightCount);
-  }
+  // the test comes first (a last pass with every pixel masked off, but paid for). No `if`
+  // around it either, as CPU renderers pay for code a branch skips: with no lights, row 0
+  // holds a black light (BLACK_LIGHT), which adds exactly nothing.
+  int i = 0;
+  do {
+    phongLightSlot(sums, i, p, n, e, s.shininess);
+  } while (++i < slLightCount);
 #endif
   return phongTerms(s, sums);
 }

@@ -130,7 +130,7 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet): number {
   _scratch.set(data);
   const n = writeLightTexels(packed.lights, data);
   // Upload only when a light changed: static scenes cost nothing per frame.
-  for (let i = 0; i < n * PACKED_LIGHT_FLOATS; i++) {
+  for (let i = 0; i < data.length; i++) {
     if (data[i] !== _scratch[i]) {
       texture.needsUpdate = true;
       break;

@@ -55,11 +55,15 @@ export function packLights(set: LightSet): PackedLights {
   return { ambient, hemisphereGradient: g, lights };
 }
 
+/** A light that adds exactly nothing anywhere: row 0 when there are none, so the shader's loop needs no guard. */
+export const BLACK_LIGHT: PackedLight = { position: [0, 0, 1, -1], colorCutoff: [0, 0, 0, 0], spot: [0, 0, 0, NO_SPOT[1]] };
+
 /** Writes lights into rows of three RGBA texels, as slLightData holds them; returns how many fitted. */
 export function writeLightTexels(lights: readonly PackedLight[], out: Float32Array): number {
   const n = Math.min(lights.length, Math.floor(out.length / PACKED_LIGHT_FLOATS));
-  for (let i = 0; i < n; i++) {
-    const L = lights[i];
+  const rows = n > 0 ? lights : [BLACK_LIGHT];
+  for (let i = 0; i < Math.max(n, 1); i++) {
+    const L = rows[i];
     out.set(L.position, i * PACKED_LIGHT_FLOATS);
     out.set(L.colorCutoff, i * PACKED_LIGHT_FLOATS + 4);
     out.set(L.spot, i * PACKED_LIGHT_FLOATS + 8);

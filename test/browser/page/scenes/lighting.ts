@@ -56,6 +56,30 @@ export function programCountsUnderLightChanges(args: { spec: LightingSceneSpec; 
   return counts;
 }
 
+/**
+ * One material, one scene, its lights changed in place between frames (`steps` give each
+ * light's visibility, intensity and position; kinds and order as in spec): the pixels of
+ * every step, and of each step's scene rendered afresh with a new material.
+ */
+export function renderLightSteps(args: { spec: LightingSceneSpec; steps: LightingSceneSpec['lights'][] }) {
+  const r = renderer(args.spec.size, args.spec.size);
+  const material = materialFor(args.spec);
+  const { scene, camera, mesh, lights } = buildLightingScene(args.spec, material);
+  const inPlace = args.steps.map((step) => {
+    step.forEach((s, i) => {
+      lights[i].visible = s.visible ?? true;
+      lights[i].intensity = s.intensity ?? 1;
+      if (s.position) lights[i].position.fromArray(s.position);
+    });
+    scene.updateMatrixWorld(true);
+    return renderPixels(r, scene, camera);
+  });
+  mesh.geometry.dispose();
+  material.dispose();
+  const fresh = args.steps.map((step) => renderLighting({ ...args.spec, lights: step }).pixels);
+  return { inPlace, fresh };
+}
+
 /** The program count before and after a change that does need another program. */
 export function programCountAfterModelChange(spec: LightingSceneSpec) {
   const r = renderer(spec.size, spec.size);
