@@ -21,6 +21,19 @@ export default async function lighting(ctx: BenchContext): Promise<void> {
       }
     }
   }
+  // What the one-light gap is made of: the same shader with terms cut out (wrong images, true costs).
+  const cuts = [[], ['hemisphere'], ['spot'], ['hemisphere', 'spot']] as const;
+  const cutTimes = new Map<string, number[]>();
+  for (let round = 0; round < ROUNDS; round++) {
+    for (const without of cuts) {
+      for (const material of ['fragment', 'fragment, unrolled', 'MeshPhongMaterial'] as const) {
+        if (material === 'MeshPhongMaterial' && without.length) continue;
+        const t = await page.call<number[]>('lightingFrameTimes', { material, lights: 1, frames: FRAMES, size: SIZE, without });
+        const key = `${material}/${without.join('+')}`;
+        cutTimes.set(key, [...(cutTimes.get(key) ?? []), ...t]);
+      }
+    }
+  }
   await page.close();
   const ms = (m: string, n: number) => median(times.get(`${m}/${n}`)!);
   const rows = LIGHT_COUNTS.map((n) => {
@@ -45,7 +58,14 @@ export default async function lighting(ctx: BenchContext): Promise<void> {
     ['point lights', 'fragment ms', 'fragment, unrolled ms', 'vertex ms', 'MeshPhongMaterial ms', 'fragment / three (≤ 1.0)', 'unrolled / three', 'vertex / three (≤ 0.5 at 16)'],
     rows,
   );
-  const md = `# Lighting cost\n\nA sphere filling most of a ${SIZE}×${SIZE} viewport (64×32 segments), point lights only; median ms/frame over ${ROUNDS} interleaved rounds of ${FRAMES} frames, each frame ending in a 1-pixel readPixels. Headless Chromium, WebGL2 on SwiftShader (CPU), so absolute times are a CPU's; the ratios are the figures. 'fragment' is the default (the light count a uniform: no program is ever rebuilt); 'fragment, unrolled' is \`lightLoop: 'unrolled'\` (the count compiled in, as three does).\n\n${table}\n\nRun: \`npm run bench -- lighting\` (${new Date().toISOString().slice(0, 10)}).\n`;
+  const threeOne = median(cutTimes.get('MeshPhongMaterial/')!);
+  const cutRows = cuts.map((without) => {
+    const loop = median(cutTimes.get(`fragment/${without.join('+')}`)!);
+    const unrolled = median(cutTimes.get(`fragment, unrolled/${without.join('+')}`)!);
+    return [without.length ? `without ${without.join(' and ')}` : 'as shipped', `${loop.toFixed(1)} ms = ${(loop / threeOne).toFixed(2)}×`, `${unrolled.toFixed(1)} ms = ${(unrolled / threeOne).toFixed(2)}×`];
+  });
+  const cutTable = markdownTable(['1 point light', 'fragment (loop)', 'fragment, unrolled (no loop)'], cutRows);
+  const md = `# Lighting cost\n\nA sphere filling most of a ${SIZE}×${SIZE} viewport (64×32 segments), point lights only; median ms/frame over ${ROUNDS} interleaved rounds of ${FRAMES} frames, each frame ending in a 1-pixel readPixels. Headless Chromium, WebGL2 on SwiftShader (CPU), so absolute times are a CPU's; the ratios are the figures. 'fragment' is the default (the light count a uniform: no program is ever rebuilt); 'fragment, unrolled' is \`lightLoop: 'unrolled'\` (the count compiled in, as three does).\n\n${table}\n\n## What the one-light gap is made of\n\nOne light, our shader with terms cut out (the images are then wrong, the costs are true), against MeshPhongMaterial's ${threeOne.toFixed(1)} ms in the same run. A CPU renderer runs every branch, so one program that serves every light kind without recompiling pays for the hemisphere term and the spot cone even where there are none; the two columns differ by what the loop costs.\n\n${cutTable}\n\nRun: \`npm run bench -- lighting\` (${new Date().toISOString().slice(0, 10)}).\n`;
   console.log(md);
   ctx.writeResult('lighting.md', md);
 }

@@ -8,6 +8,25 @@ export interface LightingBenchArgs {
   lights: number;
   frames: number;
   size: number;
+  /** Terms cut out of our shader, to measure what they cost (the image is then wrong). */
+  without?: (keyof typeof ABLATIONS)[];
+}
+
+// What each cut replaces in src/glsl/lighting/sceneLights.glsl. A missing text fails loudly.
+const ABLATIONS = {
+  hemisphere: ['hemisphereAmbient(n, slAmbientLight, slHemisphereGradient)', 'slAmbientLight'],
+  spot: [' * spotAttenuation(dot(l, spot.xyz), 1.0, spot.w)', ''],
+} as const;
+
+function ablate(material: PhongModelMaterial, without: (keyof typeof ABLATIONS)[]): void {
+  material.onBeforeCompile = (shader) => {
+    for (const cut of without) {
+      const [from, to] = ABLATIONS[cut];
+      if (!shader.fragmentShader.includes(from)) throw new Error(`lighting bench: "${from}" is no longer in the shader; update ABLATIONS`);
+      shader.fragmentShader = shader.fragmentShader.replace(from, to);
+    }
+  };
+  material.customProgramCacheKey = () => without.join('+');
 }
 
 /**
@@ -35,6 +54,7 @@ export function lightingFrameTimes(a: LightingBenchArgs): number[] {
           shading: a.material === 'vertex' ? 'vertex' : 'fragment',
           lightLoop: a.material === 'fragment, unrolled' ? 'unrolled' : 'uniform',
         });
+  if (a.without?.length) ablate(material as PhongModelMaterial, a.without);
   const geometry = new SphereGeometry(1, 64, 32);
   scene.add(new Mesh(geometry, material));
   const camera = new PerspectiveCamera(45, 1, 0.1, 20);

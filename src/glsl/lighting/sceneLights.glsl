@@ -26,6 +26,7 @@ void phongPackedLight(inout LightSums sums, vec4 position, vec4 colorCutoff, vec
   float d2 = dot(toLight, toLight);
   float invD = inversesqrt(d2);
   vec3 l = toLight * invD;
+  // spot.xyz carries the cone's scale already, hence scale 1 here
   float k = distanceAttenuation(d2 * invD, colorCutoff.a, position.w) * spotAttenuation(dot(l, spot.xyz), 1.0, spot.w);
   phongLight(sums, n, l, e, colorCutoff.rgb * k, shininess);
 }

@@ -1,7 +1,7 @@
 import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type Texture, type WebGLRenderer } from 'three';
 import type { ParamValue, Schema } from '../../params/schema';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { createLightUniforms, LIGHT_DEFINES, lightSet, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
+import { createLightUniforms, lightSet, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 
 const COLOR_UNIFORMS: Record<string, string> = {
@@ -57,7 +57,7 @@ export abstract class LitMaterial extends SchemaMaterial {
       opacity: { value: 1 },
       ...uniforms,
     };
-    this.defines = { ...LIGHT_DEFINES };
+    this.defines = {};
     this.setDefine('SL_LIT', this.isLit());
     this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
     this.writeLightCount(0);

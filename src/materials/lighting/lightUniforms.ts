@@ -33,8 +33,6 @@ export function createLightUniforms() {
 }
 export type LightUniforms = ReturnType<typeof createLightUniforms>;
 
-export const LIGHT_DEFINES = { SL_MAX_LIGHTS: MAX_LIGHTS };
-
 /** A validated fixed light (see FIXED_LIGHT_SCHEMA). */
 export interface FixedLight {
   type: 'directional' | 'point';

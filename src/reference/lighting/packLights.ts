@@ -18,9 +18,15 @@ export interface PackedLight {
   position: readonly [number, number, number, number];
   /** rgb colour × intensity; a 1/cut-off distance (0: none). */
   colorCutoff: readonly [number, number, number, number];
-  /** xyz spot axis × cone scale; w cone offset (NO_SPOT for a light with no cone). */
+  /** xyz spot axis × cone scale; w cone offset (NO_CONE for a light with no cone). */
   spot: readonly [number, number, number, number];
 }
+
+/** w of a point or spot light: a negative decay (three allows it, light growing with distance) would read as directional; it is taken as 0. */
+const decayOf = (decay: number): number => Math.max(decay, 0);
+
+/** The spot texel of a light with no cone: scale 0 and offset 1 let every direction through (NO_SPOT). */
+export const NO_CONE = [0, 0, 0, NO_SPOT[1]] as const;
 
 /** Floats per packed light: three RGBA texels. */
 export const PACKED_LIGHT_FLOATS = 12;
@@ -43,20 +49,19 @@ export function packLights(set: LightSet): PackedLights {
     // column j of the outer product half ⊗ up is half · up[j]
     for (let j = 0; j < 3; j++) for (let i = 0; i < 3; i++) g[j * 3 + i] += half[i] * up[j];
   }
-  const noSpot = [0, 0, 0, NO_SPOT[1]] as const;
   const lights: PackedLight[] = [
-    ...set.directional.map((d) => ({ position: [...normalize(d.direction), -1] as const, colorCutoff: [...d.color, 0] as const, spot: noSpot })),
-    ...set.point.map((p) => ({ position: [...p.position, p.decay] as const, colorCutoff: [...p.color, inverseCutoff(p.distance)] as const, spot: noSpot })),
+    ...set.directional.map((d) => ({ position: [...normalize(d.direction), -1] as const, colorCutoff: [...d.color, 0] as const, spot: NO_CONE })),
+    ...set.point.map((p) => ({ position: [...p.position, decayOf(p.decay)] as const, colorCutoff: [...p.color, inverseCutoff(p.distance)] as const, spot: NO_CONE })),
     ...set.spot.map((s) => {
       const [spotScale, spotOffset] = spotScaleOffset(s.coneCos, s.penumbraCos);
-      return { position: [...s.position, s.decay] as const, colorCutoff: [...s.color, inverseCutoff(s.distance)] as const, spot: [...scale(normalize(s.direction), spotScale), spotOffset] as const };
+      return { position: [...s.position, decayOf(s.decay)] as const, colorCutoff: [...s.color, inverseCutoff(s.distance)] as const, spot: [...scale(normalize(s.direction), spotScale), spotOffset] as const };
     }),
   ];
   return { ambient, hemisphereGradient: g, lights };
 }
 
 /** A light that adds exactly nothing anywhere: row 0 when there are none, so the shader's loop needs no guard. */
-export const BLACK_LIGHT: PackedLight = { position: [0, 0, 1, -1], colorCutoff: [0, 0, 0, 0], spot: [0, 0, 0, NO_SPOT[1]] };
+export const BLACK_LIGHT: PackedLight = { position: [0, 0, 1, -1], colorCutoff: [0, 0, 0, 0], spot: NO_CONE };
 
 /** Writes lights into rows of three RGBA texels, as slLightData holds them; returns how many fitted. */
 export function writeLightTexels(lights: readonly PackedLight[], out: Float32Array): number {
