@@ -75,7 +75,7 @@ export const LIGHTING_SCHEMA = {
     default: 'uniform',
     program: true,
     group: 'Model',
-    doc: "'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — cheaper per pixel on CPU rasterizers, one program per light count.",
+    doc: "'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).",
   },
   fixedLights: {
     type: 'list',

@@ -14,7 +14,7 @@
 // texel; on GPUs both are cheap.
 // Positions and directions are already in the lighting space (view or world).
 // With SL_UNROLLED_LIGHTS the count is compiled in instead (the material's lightLoop:
-// 'unrolled'), as three does it: faster per pixel where loops are dear, a program per count.
+// 'unrolled'), as three does it, a program per count: kept to compare the two approaches.
 uniform vec3 slAmbientLight;
 uniform mat3 slHemisphereGradient;
 uniform highp sampler2D slLightData;
