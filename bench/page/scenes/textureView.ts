@@ -58,13 +58,16 @@ export function textureSupersampled(r: WebGLRenderer, scene: Scene, camera: Pers
   const sum = new Float64Array(size * size * 4);
   for (let ty = 0; ty < full; ty += tile) {
     for (let tx = 0; tx < full; tx += tile) {
-      camera.setViewOffset(full, full, tx, ty, tile, tile);
-      const px = textureRenderLinear(r, scene, camera, tile, tile);
-      for (let y = 0; y < tile; y++) {
+      // the last tile of a row or column is cut to what is left, so any size × samples works
+      const w = Math.min(tile, full - tx);
+      const h = Math.min(tile, full - ty);
+      camera.setViewOffset(full, full, tx, ty, w, h);
+      const px = textureRenderLinear(r, scene, camera, w, h);
+      for (let y = 0; y < h; y++) {
         const oy = Math.floor((ty + y) / samples);
-        for (let x = 0; x < tile; x++) {
+        for (let x = 0; x < w; x++) {
           const o = (oy * size + Math.floor((tx + x) / samples)) * 4;
-          const k = (y * tile + x) * 4;
+          const k = (y * w + x) * 4;
           sum[o] += px[k];
           sum[o + 1] += px[k + 1];
           sum[o + 2] += px[k + 2];
