@@ -147,6 +147,15 @@ describe('any three.js mesh', () => {
     expect(diffImages(moved, skinned).fractionOver(2)).toBeLessThan(0.002);
   });
 
+  for (const shading of ['fragment', 'vertex']) {
+    it(`morph-target colours blend as three blends them (${shading} shading)`, async () => {
+      const out = await h.call<Record<string, EncodedPixels>>('renderMorphColorPair', sphere([DIRECTIONAL, { ...AMBIENT, intensity: 0.3 }], { shading }));
+      const [morphed, blended, unmorphed] = ['morphed', 'blended', 'unmorphed'].map((k) => decodePixels(out[k]));
+      expect(diffImages(morphed, blended).max).toBeLessThanOrEqual(1);
+      expect(diffImages(morphed, unmorphed).fractionOver(20)).toBeGreaterThan(0.2);
+    });
+  }
+
   it('an RGBA colour attribute works as the RGB one', async () => {
     const out = await h.call<{ rgbPixels: EncodedPixels; rgbaPixels: EncodedPixels }>('renderRgbaVertexColors', sphere([DIRECTIONAL]));
     expect(diffImages(decodePixels(out.rgbPixels), decodePixels(out.rgbaPixels)).max).toBeLessThanOrEqual(1);

@@ -128,6 +128,10 @@ ${surface.vertexBegin ?? ''}
 #ifdef USE_BATCHING_COLOR
   vSlColor *= getBatchingColor(getIndirectIndex(gl_DrawID));
 #endif
+  // Morph-target colours: three's own chunk, applied to our colour as three applies it to vColor.
+#define vColor vSlColor
+#include <morphcolor_vertex>
+#undef vColor
 #endif
 #if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
   // Gouraud: the whole model at the vertex, vertex colour included; only colours are interpolated.

@@ -201,6 +201,44 @@ export function renderDeformerPairs(spec: LightingSceneSpec) {
 }
 
 /** A BatchedMesh with one instance (transform and colour) against the plain Mesh. */
+/**
+ * Morph-target colours: a sphere whose colour attribute morphs halfway to another, against
+ * the same sphere coloured with the blend (per fragment and per vertex shading).
+ */
+export function renderMorphColorPair(spec: LightingSceneSpec) {
+  const r = renderer(spec.size, spec.size);
+  const draw = (colors: (g: BufferGeometry) => void) => {
+    const material = new PhongModelMaterial({ ...spec.material, vertexColors: true });
+    const s = buildLightingScene(spec, material);
+    const mesh = s.mesh as Mesh;
+    colors(mesh.geometry);
+    mesh.updateMorphTargets();
+    if (mesh.morphTargetInfluences?.length) mesh.morphTargetInfluences[0] = 0.5;
+    const pixels = renderPixels(r, s.scene, s.camera);
+    mesh.geometry.dispose();
+    material.dispose();
+    return pixels;
+  };
+  const colorAt = (g: BufferGeometry, f: (x: number, y: number, z: number) => [number, number, number]) => {
+    const p = g.getAttribute('position');
+    const c = new Float32Array(p.count * 3);
+    for (let i = 0; i < p.count; i++) c.set(f(p.getX(i), p.getY(i), p.getZ(i)), i * 3);
+    return new BufferAttribute(c, 3);
+  };
+  const base = (x: number, y: number): [number, number, number] => [0.5 + 0.5 * x, 0.2, 0.5 + 0.5 * y];
+  const target = (_x: number, y: number, z: number): [number, number, number] => [0.1, 0.5 + 0.5 * z, 0.9 - 0.4 * y];
+  const morphed = draw((g) => {
+    g.setAttribute('color', colorAt(g, base));
+    g.morphAttributes.color = [colorAt(g, target)];
+    g.morphAttributes.position = [g.getAttribute('position').clone()]; // three's morph texture wants positions; these keep the shape
+  });
+  const blended = draw((g) => {
+    g.setAttribute('color', colorAt(g, (x, y, z) => base(x, y).map((b, k) => 0.5 * b + 0.5 * target(x, y, z)[k]) as [number, number, number]));
+  });
+  const unmorphed = draw((g) => g.setAttribute('color', colorAt(g, base)));
+  return { morphed, blended, unmorphed };
+}
+
 export function renderBatchedPair(spec: LightingSceneSpec) {
   const transform = new Matrix4().compose(new Vector3(-0.2, 0.1, 0), new Quaternion().setFromEuler(new Euler(-0.4, 0.2, 0.1)), new Vector3(0.8, 0.9, 0.6));
   const { meshPixels, otherPixels } = renderAgainstPlainMesh(spec, transform, new Color(0.9, 0.5, 0.3), (g, m, t, c) => {
