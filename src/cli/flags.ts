@@ -55,7 +55,7 @@ export function describeOptions(schemas: PageSchema[]): string[] {
     lines.push(`  ${s.owner}:`);
     for (const [name, spec] of Object.entries(s.schema)) {
       if (spec.type === 'texture') continue;
-      const def = spec.type === 'vector3' ? spec.default.join(',') : spec.type === 'list' ? '[]' : String(spec.default);
+      const def = spec.type === 'vector3' ? spec.default.join(',') : spec.type === 'list' ? '[]' : spec.type === 'text' ? JSON.stringify(spec.default) : String(spec.default);
       lines.push(`    --${s.prefix}${name}  ${allowedText(spec)} (default ${def})`, `        ${spec.doc}`);
     }
   }

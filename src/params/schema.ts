@@ -14,7 +14,8 @@ export type ParamSpec =
   | BooleanSpec
   | TextureSpec
   | Vector3Spec
-  | ListSpec;
+  | ListSpec
+  | TextSpec;
 
 interface BaseSpec {
   doc: string;
@@ -61,6 +62,13 @@ export interface ListSpec extends BaseSpec {
   default: readonly never[];
 }
 
+/** Free text (no lab control): e.g. the Shader editor's edit, kept in the URL. */
+export interface TextSpec extends BaseSpec {
+  type: 'text';
+  default: string;
+  maxLength: number;
+}
+
 export type Schema = Readonly<Record<string, ParamSpec>>;
 
 /** The error every bad option throws: it names the option, the value and what is allowed. */
@@ -77,7 +85,8 @@ export class OptionError extends Error {
 }
 
 export function describe(value: unknown): string {
-  if (typeof value === 'string') return JSON.stringify(value);
+  // Long text (a shader edit) is cut, so the message stays one readable line.
+  if (typeof value === 'string') return value.length > 80 ? `${JSON.stringify(value.slice(0, 60))}… (${value.length} characters)` : JSON.stringify(value);
   if (typeof value === 'number') return Number.isNaN(value) ? 'NaN' : String(value);
   if (value === null || value === undefined) return String(value);
   if (Array.isArray(value)) return `[${value.map(describe).join(', ')}]`;
@@ -108,6 +117,8 @@ export function allowedText(spec: ParamSpec): string {
       return 'a THREE.Vector3 or [x, y, z] of finite numbers';
     case 'list':
       return `an array of at most ${spec.max} objects with keys ${Object.keys(spec.item).join(', ')}`;
+    case 'text':
+      return `text of at most ${spec.maxLength} characters`;
   }
 }
 
@@ -164,6 +175,9 @@ export function validateParam(owner: string, name: string, spec: ParamSpec, valu
       }
       return fail();
     }
+    case 'text':
+      if (typeof value !== 'string' || value.length > spec.maxLength) return fail();
+      return value;
     case 'list': {
       if (!Array.isArray(value) || value.length > spec.max) return fail();
       return value.map((item, i) => {

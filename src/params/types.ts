@@ -21,7 +21,9 @@ type InputOf<S> = S extends { type: 'color' }
             ? Vector3Input
             : S extends { type: 'list'; item: infer I }
               ? OptionsOf<I>[]
-              : never;
+              : S extends { type: 'text' }
+                ? string
+                : never;
 
 type ValueOf<S> = S extends { type: 'color' }
   ? Color

@@ -10,6 +10,7 @@ export function formatParam(spec: ParamSpec, value: unknown): string | undefined
       return String(Number((value as number).toPrecision(6)));
     case 'enum':
     case 'boolean':
+    case 'text':
       return String(value);
     case 'vector3': {
       const v = value as { x: number; y: number; z: number } | number[];
@@ -42,6 +43,7 @@ export function parseParam(owner: string, name: string, spec: ParamSpec, text: s
       return validateParam(owner, name, spec, Number(text));
     }
     case 'enum':
+    case 'text':
       return validateParam(owner, name, spec, text);
     case 'boolean':
       if (text !== 'true' && text !== 'false') return bad();

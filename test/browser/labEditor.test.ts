@@ -34,6 +34,31 @@ describe('the Shader editor page', () => {
     expect(await lab.page.locator('.editor-log').textContent()).toMatch(/Compiled/);
   });
 
+  it('a compiled edit is kept in the URL: the link opens with it compiled; a link for another shader is refused in words', async () => {
+    const hash = new URL(lab.page.url()).hash;
+    expect(hash).toMatch(/[?&]edit=/);
+    const again = await openLab(hash);
+    try {
+      await again.page.waitForFunction(() => /Compiled/.test(document.querySelector('.editor-log')?.textContent ?? ''), null, { timeout: 30_000 });
+      const text = await again.page.locator('.editor-code textarea').inputValue();
+      expect(text).not.toContain('return lit * pow(max(dot(n, h), 1e-8), p);');
+      expect(text).toContain('return 0.0;');
+    } finally {
+      await again.close();
+    }
+    const stale = hash.replace(/edit=[0-9a-f]{8}/, 'edit=00000000');
+    expect(stale).not.toBe(hash);
+    const other = await openLab(stale);
+    try {
+      await other.page.waitForFunction(() => /not applied/.test(document.querySelector('.lab-status')?.textContent ?? ''), null, { timeout: 30_000 });
+      expect(await other.page.locator('.lab-status').textContent()).toMatch(/another version of this shader/);
+      expect(await other.page.locator('.editor-code textarea').inputValue()).toContain('return lit * pow(max(dot(n, h), 1e-8), p);');
+      expect(new URL(other.page.url()).hash).not.toMatch(/edit=/);
+    } finally {
+      await other.close();
+    }
+  });
+
   it('a shader that does not compile is reported with its line, and the last good one keeps rendering', async () => {
     const good = await shot();
     await edit('float lambert(vec3 n, vec3 l) {', 'float lambert(vec3 n, vec3 l) {\n  undefinedThing;');

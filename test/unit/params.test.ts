@@ -41,4 +41,16 @@ describe('schema text forms (URL state)', () => {
     expect(() => parseParam('t', 'shininess', PHONG_MODEL_SCHEMA.shininess, '0x10')).toThrow(/decimal number/);
     expect(parseParam('t', 'shininess', PHONG_MODEL_SCHEMA.shininess, ' 8 ')).toBe(8);
   });
+
+  it('text options: any characters round-trip through the URL; too long is refused in one short line', () => {
+    const schema = { edit: { type: 'text', default: '', maxLength: 60, doc: '' } } as const;
+    const q = new URLSearchParams();
+    const edit = 'a1b2c3d4:3:1:1:  return abs(dot(n, l)); // & ? = #';
+    writeQuery(schema, { edit }, { edit: '' }, q);
+    expect(readQuery('t', schema, new URLSearchParams(q.toString())).values.edit).toBe(edit);
+    const long = 'x'.repeat(500);
+    const { errors } = readQuery('t', schema, new URLSearchParams({ edit: long }));
+    expect(errors[0].message).toMatch(/option "edit" got "x{60}"… \(500 characters\); allowed: text of at most 60 characters/);
+    expect(errors[0].message.length).toBeLessThan(160);
+  });
 });

@@ -42,7 +42,7 @@ export function addSchemaControls(
   for (const [name, spec] of Object.entries(schema)) {
     if (options.only && !options.only.includes(name)) continue;
     if (options.skip?.includes(name)) continue;
-    if (spec.type === 'texture' || spec.type === 'list' || spec.type === 'vector3') continue;
+    if (spec.type === 'texture' || spec.type === 'list' || spec.type === 'vector3' || spec.type === 'text') continue;
     proxy[name] = toControl(spec, values[name]);
     const folder = folderFor(spec.group);
     let c: Controller;

@@ -8,6 +8,7 @@ import { createPageState } from '../../core/pageState';
 import { createViewport } from '../../core/viewport';
 import { createOrbitCamera } from '../../core/orbitCamera';
 import { offsetOf, relabelLines, watchShaderErrors } from './shaderErrors';
+import { applyPatch, makePatch } from './sourcePatch';
 
 const MATERIALS: Record<string, () => ShaderMaterial> = {
   PhongModelMaterial: () => new PhongModelMaterial({ diffuse: 0xc8743a, specular: 0xffffff, shininess: 40, ambient: 0x3355aa }),
@@ -17,6 +18,12 @@ const MATERIALS: Record<string, () => ShaderMaterial> = {
 const EDITOR_SCHEMA = {
   material: { type: 'enum', values: Object.keys(MATERIALS), default: 'PhongModelMaterial', doc: 'Whose shader to edit.' },
   stage: { type: 'enum', values: ['fragment', 'vertex'], default: 'fragment', doc: 'Which stage of it.' },
+  edit: {
+    type: 'text',
+    default: '',
+    maxLength: 8000,
+    doc: "Your edit of that shader: the lines that changed, written by the page whenever an edit compiles, so that a link shares it.",
+  },
 } as const satisfies Schema;
 
 /** Lines where a GLSL function is defined: `type name(` at the start of a line. */
@@ -82,6 +89,29 @@ function mount(ctx: PageContext): () => void {
   };
   showSource(original);
 
+  // The URL's edit goes on top of the library's shader (compiled below, once the watcher is on).
+  let fromUrl: string | null = null;
+  if (state.values.edit) {
+    try {
+      fromUrl = applyPatch(original, state.values.edit as string);
+      showSource(fromUrl);
+    } catch (e) {
+      ctx.report([...state.problems, `URL: the shader edit was not applied — ${(e as Error).message}; showing the library's shader.`]);
+      state.set('edit', '');
+      state.save();
+    }
+  }
+  // The last good shader, as an edit of the library's, into the URL.
+  const keepEdit = () => {
+    const patch = makePatch(original, lastGood);
+    if (patch.length > EDITOR_SCHEMA.edit.maxLength) {
+      ctx.report([`The edit compiled but is too long to keep in the URL (${patch.length} characters of changed lines; at most ${EDITOR_SCHEMA.edit.maxLength}).`]);
+      return;
+    }
+    state.set('edit', patch);
+    state.save();
+  };
+
   const stopWatching = watchShaderErrors(view.renderer, (message, compiled) => {
     if (pending === null) return;
     // three prepends its own lines: number the errors by the lines of the text being edited.
@@ -107,6 +137,7 @@ function mount(ctx: PageContext): () => void {
         pending = null;
         log.textContent = 'Compiled. Orbit with the mouse; edit and press Ctrl+Enter again.';
         ctx.report([]);
+        keepEdit();
       }),
     );
   };
@@ -144,6 +175,7 @@ function mount(ctx: PageContext): () => void {
     original = lastGood = material[stageKey()];
     showSource(original);
     log.textContent = '';
+    state.set('edit', '');
   };
   gui.add(proxy, 'material', [...EDITOR_SCHEMA.material.values]).onChange((v: string) => {
     if (state.set('material', v)) rebuild();
@@ -153,14 +185,17 @@ function mount(ctx: PageContext): () => void {
     if (state.set('stage', v)) {
       original = lastGood = material[stageKey()];
       showSource(original);
+      state.set('edit', '');
     }
     state.save();
   });
   const help = document.createElement('p');
   help.className = 'editor-help';
   help.textContent =
-    'The material’s own GLSL, as three compiles it (three adds its uniforms, attributes and #version in front). Try: make blinnSpecular return 0.0; replace lambert with the lecture’s abs(dot(n, l)); square the attenuation. A shader that does not compile is reported and the last good one keeps rendering.';
+    'The material’s own GLSL, as three compiles it (three adds its uniforms, attributes and #version in front). Try: make blinnSpecular return 0.0; replace lambert with the lecture’s abs(dot(n, l)); square the attenuation. A shader that does not compile is reported and the last good one keeps rendering. A compiled edit is kept in the URL: copy the link to share it.';
   ctx.panel.append(help);
+
+  if (fromUrl !== null) compile();
 
   const stop = view.loop(() => {
     orbit.update();
