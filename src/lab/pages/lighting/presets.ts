@@ -95,8 +95,8 @@ export const presets: Preset[] = [
   {
     id: 'three-lights',
     title: "three.js's lights",
-    description: 'Ambient, hemisphere, directional, point and spot lights, read from three’s scene graph.',
-    state: { hemisphere: 'true', 'point.on': 'true', 'spot.on': 'true', 'm.specular': 'ffffff', 'm.shininess': '40' },
+    description: 'Ambient, hemisphere, directional, point and spot lights, read from three’s scene graph. The ambient colour is set to the diffuse one, as three has it, so the two halves compare like for like.',
+    state: { hemisphere: 'true', 'point.on': 'true', 'spot.on': 'true', 'm.ambient': 'c8743a', 'm.specular': 'ffffff', 'm.shininess': '40' },
   },
   {
     id: 'no-recompile',
