@@ -11,14 +11,15 @@ const SIZE = 1024;
 
 export default async function lighting(ctx: BenchContext): Promise<void> {
   const page = await ctx.openPage(SIZE, SIZE);
+  // Frame times of one configuration, added to those of earlier rounds under `key`.
+  const measure = async (into: Map<string, number[]>, key: string, args: Record<string, unknown>) => {
+    const t = await page.call<number[]>('lightingFrameTimes', { frames: FRAMES, size: SIZE, ...args });
+    into.set(key, [...(into.get(key) ?? []), ...t]);
+  };
   const times = new Map<string, number[]>();
   for (let round = 0; round < ROUNDS; round++) {
     for (const lights of LIGHT_COUNTS) {
-      for (const material of MATERIALS) {
-        const t = await page.call<number[]>('lightingFrameTimes', { material, lights, frames: FRAMES, size: SIZE });
-        const key = `${material}/${lights}`;
-        times.set(key, [...(times.get(key) ?? []), ...t]);
-      }
+      for (const material of MATERIALS) await measure(times, `${material}/${lights}`, { material, lights });
     }
   }
   // What the one-light gap is made of: the same shader with terms cut out (wrong images, true costs).
@@ -28,9 +29,7 @@ export default async function lighting(ctx: BenchContext): Promise<void> {
     for (const without of cuts) {
       for (const material of ['fragment', 'fragment, unrolled', 'MeshPhongMaterial'] as const) {
         if (material === 'MeshPhongMaterial' && without.length) continue;
-        const t = await page.call<number[]>('lightingFrameTimes', { material, lights: 1, frames: FRAMES, size: SIZE, without });
-        const key = `${material}/${without.join('+')}`;
-        cutTimes.set(key, [...(cutTimes.get(key) ?? []), ...t]);
+        await measure(cutTimes, `${material}/${without.join('+')}`, { material, lights: 1, without });
       }
     }
   }

@@ -84,18 +84,17 @@ export function makeTexture(): DataTexture {
   return t;
 }
 
+/** An RGB attribute with colour f(x, y, z) at each vertex position of g. */
+export function colorAttribute(g: BufferGeometry, f: (x: number, y: number, z: number) => readonly [number, number, number]): BufferAttribute {
+  const p = g.getAttribute('position');
+  const c = new Float32Array(p.count * 3);
+  for (let i = 0; i < p.count; i++) c.set(f(p.getX(i), p.getY(i), p.getZ(i)), i * 3);
+  return new BufferAttribute(c, 3);
+}
+
 export function makeGeometry(spec: LightingSceneSpec): BufferGeometry {
   const g = spec.geometry.kind === 'sphere' ? new SphereGeometry(1, spec.geometry.widthSegments, spec.geometry.heightSegments) : new PlaneGeometry(2, 2);
-  if (spec.vertexColors) {
-    const p = g.getAttribute('position');
-    const c = new Float32Array(p.count * 3);
-    for (let i = 0; i < p.count; i++) {
-      c[i * 3] = 0.5 + 0.5 * p.getX(i);
-      c[i * 3 + 1] = 0.5 + 0.5 * p.getY(i);
-      c[i * 3 + 2] = 0.5 + 0.5 * p.getZ(i);
-    }
-    g.setAttribute('color', new BufferAttribute(c, 3));
-  }
+  if (spec.vertexColors) g.setAttribute('color', colorAttribute(g, (x, y, z) => [0.5 + 0.5 * x, 0.5 + 0.5 * y, 0.5 + 0.5 * z]));
   return g;
 }
 

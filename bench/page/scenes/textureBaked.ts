@@ -6,7 +6,7 @@ import { PatternMaterial } from '../../../src/materials/PatternMaterial';
 import { PatternGroundTruthMaterial } from '../../../src/materials/pattern/PatternGroundTruthMaterial';
 import { TextureMaterial } from '../../../src/materials/TextureMaterial';
 import { bakePattern } from '../../../src/textures/bakePattern';
-import { textureBenchRenderer, textureTimeFrames, textureGrazingView, textureRenderLinear, textureRmseCovered } from './textureView';
+import { textureBenchRenderer, textureModeErrors, textureTimeFrames, textureGrazingView, textureRenderLinear } from './textureView';
 
 export interface BakedOptions {
   /** PatternMaterial options: pattern, color1, color2, frequency, width. */
@@ -51,15 +51,7 @@ export function textureBakedErrors(a: BakedOptions & { modes: string[]; size: nu
   const truth = textureRenderLinear(r, truthView.scene, truthView.camera, a.size, a.size);
   truthView.dispose();
   truthMaterial.dispose();
-  const out: Record<string, number> = {};
-  for (const mode of a.modes) {
-    const material = materialFor(mode, a);
-    const view = textureGrazingView(material);
-    out[mode] = textureRmseCovered(textureRenderLinear(r, view.scene, view.camera, a.size, a.size), truth);
-    view.dispose();
-    material.dispose();
-  }
-  return out;
+  return textureModeErrors(r, a.size, truth, a.modes, (mode) => materialFor(mode, a));
 }
 
 /** ms per frame of a mode on the same view. */

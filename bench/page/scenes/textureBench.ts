@@ -4,7 +4,7 @@ import { MeshBasicMaterial, type Material, type Texture } from 'three';
 import { TextureMaterial, type TextureMaterialOptions } from '../../../src/materials/TextureMaterial';
 import { checkerboardTexture } from '../../../src/textures/checkerboard';
 import { loadPhoto } from '../../../src/textures/photo';
-import { textureBenchRenderer, textureTimeFrames, textureGrazingView, textureRenderLinear, textureRmseCovered, textureSupersampled } from './textureView';
+import { textureBenchRenderer, textureModeErrors, textureTimeFrames, textureGrazingView, textureSupersampled } from './textureView';
 
 /** The modes the benchmark compares, as TextureMaterial options (or three's own material). */
 export const TEXTURE_MODES: Record<string, TextureMaterialOptions | 'MeshBasicMaterial'> = {
@@ -63,13 +63,5 @@ export async function textureMinificationErrors(a: { modes: string[]; texture: s
   const truth = textureSupersampled(r, truthView.scene, truthView.camera, a.size, a.samples);
   truthView.dispose();
   truthMaterial.dispose();
-  const out: Record<string, number> = {};
-  for (const mode of a.modes) {
-    const material = materialFor(mode, map);
-    const view = textureGrazingView(material);
-    out[mode] = textureRmseCovered(textureRenderLinear(r, view.scene, view.camera, a.size, a.size), truth);
-    view.dispose();
-    material.dispose();
-  }
-  return out;
+  return textureModeErrors(r, a.size, truth, a.modes, (mode) => materialFor(mode, map));
 }

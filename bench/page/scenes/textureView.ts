@@ -96,6 +96,19 @@ export function textureRmseCovered(image: Float32Array, truth: Float32Array): nu
   return Math.sqrt(s / n);
 }
 
+/** RMSE against `truth` of each mode's material on the grazing view (see textureRmseCovered). */
+export function textureModeErrors(r: WebGLRenderer, size: number, truth: Float32Array, modes: readonly string[], materialOf: (mode: string) => Material): Record<string, number> {
+  const out: Record<string, number> = {};
+  for (const mode of modes) {
+    const material = materialOf(mode);
+    const view = textureGrazingView(material);
+    out[mode] = textureRmseCovered(textureRenderLinear(r, view.scene, view.camera, size, size), truth);
+    view.dispose();
+    material.dispose();
+  }
+  return out;
+}
+
 /** ms per frame: each frame ends in a 1-pixel readPixels, so the GPU's work is included. */
 export function textureTimeFrames(r: WebGLRenderer, scene: Scene, camera: PerspectiveCamera, frames: number): number[] {
   const gl = r.getContext();

@@ -66,12 +66,11 @@ export const BLACK_LIGHT: PackedLight = { position: [0, 0, 1, -1], colorCutoff: 
 /** Writes lights into rows of three RGBA texels, as slLightData holds them; returns how many fitted. */
 export function writeLightTexels(lights: readonly PackedLight[], out: Float32Array): number {
   const n = Math.min(lights.length, Math.floor(out.length / PACKED_LIGHT_FLOATS));
-  const rows = n > 0 ? lights : [BLACK_LIGHT];
-  for (let i = 0; i < Math.max(n, 1); i++) {
-    const L = rows[i];
+  const rows = n > 0 ? lights.slice(0, n) : [BLACK_LIGHT];
+  rows.forEach((L, i) => {
     out.set(L.position, i * PACKED_LIGHT_FLOATS);
     out.set(L.colorCutoff, i * PACKED_LIGHT_FLOATS + 4);
     out.set(L.spot, i * PACKED_LIGHT_FLOATS + 8);
-  }
+  });
   return n;
 }

@@ -1,6 +1,6 @@
 import { ACESFilmicToneMapping, AgXToneMapping, AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, LinearSRGBColorSpace, LinearToneMapping, Matrix4, Mesh, MeshBasicMaterial, MeshPhongMaterial, NeutralToneMapping, NoToneMapping, OrthographicCamera, PlaneGeometry, ReinhardToneMapping, Scene, SRGBColorSpace, type BufferGeometry, type Object3D, type ToneMapping, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, colorAttribute, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../gl';
 
 function materialFor(spec: LightingSceneSpec): PhongModelMaterial {
@@ -219,23 +219,17 @@ export function renderMorphColorPair(spec: LightingSceneSpec) {
     material.dispose();
     return pixels;
   };
-  const colorAt = (g: BufferGeometry, f: (x: number, y: number, z: number) => [number, number, number]) => {
-    const p = g.getAttribute('position');
-    const c = new Float32Array(p.count * 3);
-    for (let i = 0; i < p.count; i++) c.set(f(p.getX(i), p.getY(i), p.getZ(i)), i * 3);
-    return new BufferAttribute(c, 3);
-  };
   const base = (x: number, y: number): [number, number, number] => [0.5 + 0.5 * x, 0.2, 0.5 + 0.5 * y];
   const target = (_x: number, y: number, z: number): [number, number, number] => [0.1, 0.5 + 0.5 * z, 0.9 - 0.4 * y];
   const morphed = draw((g) => {
-    g.setAttribute('color', colorAt(g, base));
-    g.morphAttributes.color = [colorAt(g, target)];
+    g.setAttribute('color', colorAttribute(g, base));
+    g.morphAttributes.color = [colorAttribute(g, target)];
     g.morphAttributes.position = [g.getAttribute('position').clone()]; // three's morph texture wants positions; these keep the shape
   });
   const blended = draw((g) => {
-    g.setAttribute('color', colorAt(g, (x, y, z) => base(x, y).map((b, k) => 0.5 * b + 0.5 * target(x, y, z)[k]) as [number, number, number]));
+    g.setAttribute('color', colorAttribute(g, (x, y, z) => base(x, y).map((b, k) => 0.5 * b + 0.5 * target(x, y, z)[k]) as [number, number, number]));
   });
-  const unmorphed = draw((g) => g.setAttribute('color', colorAt(g, base)));
+  const unmorphed = draw((g) => g.setAttribute('color', colorAttribute(g, base)));
   return { morphed, blended, unmorphed };
 }
 
