@@ -3,6 +3,7 @@ import { PATTERN_SCHEMA } from '../params/pattern';
 import type { ParamValue } from '../params/schema';
 import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
+import { SURFACE_COLOR_MAP } from './lighting/litShaders';
 import type { OptionsOf, ValuesOf } from '../params/types';
 import { MODES, modeDefine, PATTERN_SURFACE_GLSL, PATTERNS, patternDefine } from './pattern/patternChunk';
 
@@ -35,7 +36,7 @@ export class PatternMaterial extends LitMaterial {
 
   protected surface() {
     return {
-      chunks: { fragment: PATTERN_SURFACE_GLSL },
+      chunks: { fragmentPars: PATTERN_SURFACE_GLSL, fragmentMap: SURFACE_COLOR_MAP },
       uniforms: {
         slColor1: { value: new Color() },
         slColor2: { value: new Color() },

@@ -1,11 +1,25 @@
-import { ShaderMaterial } from 'three';
-import { validateOptions, validateParam, type ParamValue, type Schema } from '../params/schema';
+import { Material, MeshPhongMaterial, ShaderMaterial, type MaterialJSON, type ShaderMaterialJSON, type Texture } from 'three';
+import { OptionError, validateOptions, validateParam, type ParamValue, type Schema } from '../params/schema';
+import { assignThreeParameter, checkThreeParameter, MATERIAL_PARAMETERS, type Kind } from '../params/threeParameters';
+import { optionsFromJSON, optionsToJSON, type JSONMeta } from './optionsJSON';
+
+type ThreeTable = Record<string, Kind>;
+
+// three's defaults, read from three itself (never re-typed): one MeshPhongMaterial, made on first use.
+let reference: MeshPhongMaterial | null = null;
+function threeDefault(name: string): unknown {
+  reference ??= new MeshPhongMaterial();
+  const v = (reference as unknown as Record<string, unknown>)[name];
+  if (v && typeof v === 'object') return typeof (v as { clone?: () => unknown }).clone === 'function' ? (v as { clone: () => unknown }).clone() : structuredClone(v);
+  return v;
+}
 
 /**
  * A ShaderMaterial whose options are declared by a schema. Every option becomes a
  * property (like three's own materials): setting it validates the value and calls
  * `applyParam`, which writes a uniform, or a define and `needsUpdate` for options
- * that need another program.
+ * that need another program. It also takes three's own parameters (`threeParameters`:
+ * side, transparent, normalMap …) by three's names and defaults, as plain properties.
  *
  * Subclasses declare their option properties with `declare` (no class fields: the
  * base constructor already sets them) and must not rely on their own fields in
@@ -15,17 +29,22 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   declare protected params: Record<string, ParamValue>;
   declare readonly schema: Schema;
   declare readonly owner: string;
+  declare readonly threeParameters: ThreeTable;
 
-  protected constructor(owner: string, schema: Schema, options: object) {
+  protected constructor(owner: string, schema: Schema, options: object, threeParameters: ThreeTable = {}) {
     super();
     Object.defineProperty(this, 'owner', { value: owner });
     Object.defineProperty(this, 'schema', { value: schema });
+    Object.defineProperty(this, 'threeParameters', { value: threeParameters });
     this.type = owner;
     // Validate everything before touching any state, so a bad option leaves nothing half-built.
-    const values = { ...validateOptions(owner, schema, {}, '', true), ...validateOptions(owner, schema, options as Record<string, unknown>) };
+    const { own, three } = this.splitOptions(options as Record<string, unknown>);
+    const values = { ...validateOptions(owner, schema, {}, '', true), ...validateOptions(owner, schema, own) };
     this.params = {};
+    for (const name of Object.keys(threeParameters)) (this as unknown as Record<string, unknown>)[name] = threeDefault(name);
     this.initShader();
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
+    this.setThreeParameters(three);
     this.needsUpdate = true;
   }
 
@@ -33,6 +52,33 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   protected abstract initShader(): void;
   /** Pushes one validated value into uniforms or defines. */
   protected abstract applyParam(name: string, value: ParamValue): void;
+
+  /** Other names of options (three's `color` for `diffuse`). */
+  protected static readonly aliases: Record<string, string> = { color: 'diffuse' };
+
+  // Options of ours and three's parameters, each checked; three's `color` is our `diffuse`.
+  private splitOptions(options: Record<string, unknown>): { own: Record<string, unknown>; three: Record<string, unknown> } {
+    const own: Record<string, unknown> = {};
+    const three: Record<string, unknown> = {};
+    for (const [key, value] of Object.entries(options)) {
+      if (value === undefined) continue;
+      const alias = SchemaMaterial.aliases[key];
+      if (alias && alias in this.schema) {
+        if (options[alias] !== undefined) throw new OptionError(this.owner, key, value, `only one of "${key}" and "${alias}" (the same colour)`);
+        own[alias] = value;
+      } else if (!(key in this.schema) && key in this.threeParameters) {
+        checkThreeParameter(this.owner, this.threeParameters, key, value);
+        three[key] = value;
+      } else {
+        own[key] = value;
+      }
+    }
+    return { own, three };
+  }
+
+  private setThreeParameters(three: Record<string, unknown>): void {
+    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+  }
 
   /** Validates and applies one option: the path every property setter takes. */
   setParam(name: string, value: unknown): void {
@@ -44,10 +90,12 @@ export abstract class SchemaMaterial extends ShaderMaterial {
     return this.params[name];
   }
 
-  /** Sets several options at once; all are validated before any is applied. */
+  /** Sets several options (ours and three's) at once; all are validated before any is applied. */
   setOptions(options: object): this {
-    const values = validateOptions(this.owner, this.schema, options as Record<string, unknown>);
+    const { own, three } = this.splitOptions(options as Record<string, unknown>);
+    const values = validateOptions(this.owner, this.schema, own);
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
+    this.setThreeParameters(three);
     return this;
   }
 
@@ -64,12 +112,36 @@ export abstract class SchemaMaterial extends ShaderMaterial {
     if (spec.program && before !== value) this.needsUpdate = true;
   }
 
+  /** Every option and base property of `source` (side included); textures are shared, as three's copy does. */
   override copy(source: SchemaMaterial): this {
-    super.copy(source);
+    // Material's copy, not ShaderMaterial's: that one clones every uniform (shadow maps
+    // included, which cannot be cloned), and initShader makes ours afresh anyway.
+    Material.prototype.copy.call(this, source);
+    for (const key of ['fog', 'wireframe', 'wireframeLinewidth', 'glslVersion'] as const) (this as unknown as Record<string, unknown>)[key] = source[key];
+    this.extensions = { ...source.extensions };
     if (source.params) {
       this.initShader();
       for (const [key, value] of Object.entries(source.params)) this.setParam(key, value);
+      for (const key of Object.keys(this.threeParameters)) {
+        if (key in MATERIAL_PARAMETERS) continue; // Material.copy did those
+        assignThreeParameter(this as unknown as Record<string, unknown>, key, (source as unknown as Record<string, unknown>)[key]);
+      }
     }
+    return this;
+  }
+
+  /** three's material JSON (what Material.toJSON writes) plus our options; no uniforms, no shader text. */
+  // Typed as three's ShaderMaterialJSON because ShaderMaterial declares it, though its shader fields are left out on purpose.
+  override toJSON(meta?: JSONMeta): ShaderMaterialJSON {
+    const data = Material.prototype.toJSON.call(this, meta as never);
+    return Object.assign(data, { shadingLab: optionsToJSON(this.schema, this.params, meta) }) as unknown as ShaderMaterialJSON;
+  }
+
+  /** Restores what toJSON wrote; MaterialLoader calls it after `MaterialLoader.registerMaterial(type, Class)`. */
+  override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
+    Material.prototype.fromJSON.call(this, json, textures);
+    const ours = (json as MaterialJSON & { shadingLab?: Record<string, unknown> }).shadingLab;
+    if (ours) this.setOptions(optionsFromJSON(this.schema, ours, textures));
     return this;
   }
 }

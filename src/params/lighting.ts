@@ -19,16 +19,30 @@ export const FIXED_LIGHT_SCHEMA = {
 
 /**
  * Most directional + point + spot lights (any mix, fixed lights included) a lit material
- * takes at once; more are ignored with a warning. Ambient and hemisphere lights have no
- * limit: they fold into two uniforms (see src/glsl/lighting/hemisphereAmbient.glsl).
+ * takes at once; more are ignored with a warning. Ambient, hemisphere and LightProbe lights
+ * have no limit: they fold into a few uniforms (see src/glsl/lighting/hemisphereAmbient.glsl).
  */
-export const MAX_LIGHTS = 24;
+export const MAX_LIGHTS = 64;
+
+/**
+ * Shadow-casting lights a lit material receives shadows from without a new program: this
+ * many directional + spot lights together, and this many point lights. Shadows of further
+ * casters are not received (a warning names them once).
+ */
+export const SHADOW_BUDGET = { directionalAndSpot: 4, point: 2 } as const;
 
 /** The classic local lighting model's options, shared by every lit material. */
 export const LIGHTING_SCHEMA = {
   emissive: { type: 'color', default: '#000000', group: 'Material', doc: 'c_e: light the surface gives off.' },
-  ambient: { type: 'color', default: '#ffffff', group: 'Material', doc: "c_a: the material's ambient reflectance, its own colour (three.js uses the diffuse colour)." },
-  diffuse: { type: 'color', default: '#ffffff', group: 'Material', doc: 'c_d: diffuse reflectance.' },
+  ambient: {
+    type: 'color',
+    default: null,
+    nullable: true,
+    program: true,
+    group: 'Material',
+    doc: "c_a: the material's ambient reflectance. null (the default) means the diffuse colour, as three.js's materials have it; a colour makes it the material's own.",
+  },
+  diffuse: { type: 'color', default: '#ffffff', group: 'Material', doc: 'c_d: diffuse reflectance (three.js calls it `color`; both names work).' },
   specular: { type: 'color', default: '#111111', group: 'Material', doc: 'c_s: specular reflectance.' },
   shininess: {
     type: 'number',
@@ -37,6 +51,14 @@ export const LIGHTING_SCHEMA = {
     ui: { min: 0, max: 256, step: 0.5 },
     group: 'Material',
     doc: 'p: the specular exponent; higher is a smaller, sharper highlight.',
+  },
+  brdf: {
+    type: 'enum',
+    values: ['classic', 'three'],
+    default: 'classic',
+    program: true,
+    group: 'Model',
+    doc: "'classic': the lecture's model, no 1/π (c_light × max(n·l,0) × c_d, and s × c_light × c_s); 'three': MeshPhongMaterial's exact maths (Lambert with 1/π, normalised Blinn-Phong with Schlick Fresnel), so objects of both materials look alike in one scene.",
   },
   specularModel: {
     type: 'enum',
@@ -67,7 +89,7 @@ export const LIGHTING_SCHEMA = {
     default: false,
     program: true,
     group: 'Model',
-    doc: 'Light both faces (|n·l|, the normal turned towards each light); also renders back faces.',
+    doc: "The lecture's two-sided lighting: |n·l|, the normal turned towards each light. Setting it sets side to DoubleSide (three's side alone flips the normal of back faces instead).",
   },
   lightLoop: {
     type: 'enum',

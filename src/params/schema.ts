@@ -25,7 +25,9 @@ interface BaseSpec {
 }
 export interface ColorSpec extends BaseSpec {
   type: 'color';
-  default: ColorRepresentation;
+  default: ColorRepresentation | null;
+  /** null is allowed and means something the doc states (e.g. ambient: "the diffuse colour"). */
+  nullable?: boolean;
 }
 export interface NumberSpec extends BaseSpec {
   type: 'number';
@@ -100,7 +102,7 @@ export function describe(value: unknown): string {
 export function allowedText(spec: ParamSpec): string {
   switch (spec.type) {
     case 'color':
-      return 'a colour (THREE.Color, 0xrrggbb number, CSS colour string or [r, g, b] in 0..1)';
+      return `a colour (THREE.Color, 0xrrggbb number, CSS colour string or [r, g, b] in 0..1)${spec.nullable ? ' or null' : ''}`;
     case 'number': {
       const kind = spec.integer ? 'an integer' : 'a finite number';
       const lo = spec.min === undefined ? '' : `${spec.exclusiveMin ? '>' : '≥'} ${spec.min}`;
@@ -139,6 +141,7 @@ export function validateParam(owner: string, name: string, spec: ParamSpec, valu
   };
   switch (spec.type) {
     case 'color': {
+      if (value === null && spec.nullable) return null;
       if (value instanceof Color) return value.clone();
       if (typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= 0xffffff) return new Color(value);
       if (typeof value === 'string' && isColorString(value.trim())) return new Color(value.trim());

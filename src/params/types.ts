@@ -7,7 +7,9 @@ import type { Color, ColorRepresentation, Texture, Vector3 } from 'three';
 export type ColorInput = ColorRepresentation | readonly [number, number, number];
 type Vector3Input = Vector3 | readonly [number, number, number] | { x: number; y: number; z: number };
 
-type InputOf<S> = S extends { type: 'color' }
+type InputOf<S> = S extends { type: 'color'; nullable: true }
+  ? ColorInput | null
+  : S extends { type: 'color' }
   ? ColorInput
   : S extends { type: 'number' }
     ? number
@@ -25,7 +27,9 @@ type InputOf<S> = S extends { type: 'color' }
                 ? string
                 : never;
 
-type ValueOf<S> = S extends { type: 'color' }
+type ValueOf<S> = S extends { type: 'color'; nullable: true }
+  ? Color | null
+  : S extends { type: 'color' }
   ? Color
   : S extends { type: 'vector3' }
     ? Vector3

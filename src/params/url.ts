@@ -5,7 +5,7 @@ import { OptionError, validateParam, type ParamSpec, type ParamValue, type Schem
 export function formatParam(spec: ParamSpec, value: unknown): string | undefined {
   switch (spec.type) {
     case 'color':
-      return (value as Color).getHexString();
+      return value === null ? 'none' : (value as Color).getHexString();
     case 'number':
       return String(Number((value as number).toPrecision(6)));
     case 'enum':
@@ -35,6 +35,7 @@ export function parseParam(owner: string, name: string, spec: ParamSpec, text: s
   switch (spec.type) {
     case 'color': {
       const t = text.trim();
+      if (t === 'none' && spec.nullable) return null;
       const hex = /^#?([0-9a-f]{6})$/i.exec(t);
       return validateParam(owner, name, spec, hex ? `#${hex[1]}` : t);
     }

@@ -110,14 +110,14 @@ describe('packed lights', () => {
           }
   });
 
-  it('writeLightTexels writes three texels a light, and the black light when there is none', async () => {
+  it('writeLightTexels writes four texels a light (the last the shadow slot), and the black light when there is none', async () => {
     const { BLACK_LIGHT, packLights, writeLightTexels } = await import('../../src/reference/lighting/index');
-    const out = new Float32Array(24).fill(7);
-    expect(writeLightTexels([], out)).toBe(0);
-    expect(Array.from(out.subarray(0, 12))).toEqual([...BLACK_LIGHT.position, ...BLACK_LIGHT.colorCutoff, ...BLACK_LIGHT.spot]);
-    const { lights } = packLights({ ambient: [0, 0, 0], hemisphere: [], directional: [{ direction: [0, 2, 0], color: [1, 2, 3] }], point: [{ position: [4, 5, 6], color: [1, 1, 1], distance: 8, decay: 2 }], spot: [] });
-    expect(writeLightTexels([...lights, ...lights], out)).toBe(2);
-    // a unit direction with w −1; a position with w = decay and a = 1/distance; both without a cone
-    expect(Array.from(out)).toEqual([0, 1, 0, -1, 1, 2, 3, 0, 0, 0, 0, 1, 4, 5, 6, 2, 1, 1, 1, 0.125, 0, 0, 0, 1]);
+    const out = new Float32Array(32).fill(7);
+    expect(writeLightTexels([], out, 6)).toBe(0);
+    expect(Array.from(out.subarray(0, 16))).toEqual([...BLACK_LIGHT.position, ...BLACK_LIGHT.colorCutoff, ...BLACK_LIGHT.spot, 6, 0, 0, 0]);
+    const { lights } = packLights({ ambient: [0, 0, 0], hemisphere: [], directional: [{ direction: [0, 2, 0], color: [1, 2, 3], shadowSlot: 2 }], point: [{ position: [4, 5, 6], color: [1, 1, 1], distance: 8, decay: 2 }], spot: [] });
+    expect(writeLightTexels([...lights, ...lights], out, 6)).toBe(2);
+    // a unit direction with w −1 and shadow slot 2; a position with w = decay and a = 1/distance, no shadow; both without a cone
+    expect(Array.from(out)).toEqual([0, 1, 0, -1, 1, 2, 3, 0, 0, 0, 0, 1, 2, 0, 0, 0, 4, 5, 6, 2, 1, 1, 1, 0.125, 0, 0, 0, 1, 6, 0, 0, 0]);
   });
 });

@@ -1,13 +1,17 @@
-import { Color, DataTexture, DoubleSide, FrontSide, PerspectiveCamera, PointLight, Scene, Texture } from 'three';
+import { Color, DataTexture, DoubleSide, PerspectiveCamera, PointLight, Scene, Texture } from 'three';
 import { describe, expect, it } from 'vitest';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { OptionError } from '../../src/params/schema';
+
+// What the renderer calls before each draw, with the least of a renderer.
+const fakeRenderer = (frame = 1) => ({ info: { render: { frame } }, shadowMap: { enabled: false, type: 1 } }) as never;
+const draw = (m: PhongModelMaterial, scene = new Scene(), camera = new PerspectiveCamera(), frame = 1) => m.onBeforeRender(fakeRenderer(frame), scene, camera);
 
 describe('PhongModelMaterial options', () => {
   it('takes every option at construction and exposes it as a property', () => {
     const m = new PhongModelMaterial({ diffuse: '#ff0000', ambient: 0x00ff00, emissive: [0, 0, 0.5], specular: new Color(1, 1, 1), shininess: 12, specularModel: 'phong', shading: 'vertex', space: 'world', twoSided: true, vertexColors: true });
     expect(m.diffuse.getHex()).toBe(0xff0000);
-    expect(m.ambient.getHex()).toBe(0x00ff00);
+    expect(m.ambient?.getHex()).toBe(0x00ff00);
     expect(m.emissive.b).toBeCloseTo(0.5);
     expect(m.shininess).toBe(12);
     expect(m.specularModel).toBe('phong');
@@ -16,22 +20,45 @@ describe('PhongModelMaterial options', () => {
     expect(m.defines).toMatchObject({ SL_SPECULAR_PHONG: '', SL_VERTEX_SHADING: '', SL_WORLD_SPACE: '', SL_TWO_SIDED: '', SL_LIT: '' });
   });
 
-  it('colours and numbers are uniforms: changing them needs no new program', () => {
+  it('colours and numbers are uniforms under three’s names: changing them needs no new program', () => {
     const m = new PhongModelMaterial();
     const version = m.version;
     m.diffuse = '#123456' as unknown as Color;
     m.shininess = 99;
-    expect((m.uniforms.slDiffuse.value as Color).getHexString()).toBe('123456');
-    expect(m.uniforms.slShininess.value).toBe(99);
+    draw(m);
+    expect((m.uniforms.diffuse.value as Color).getHexString()).toBe('123456');
+    expect(m.uniforms.shininess.value).toBe(99);
     expect(m.version).toBe(version);
   });
 
-  it('a colour property can be changed in place, as three’s material.color can', () => {
-    const m = new PhongModelMaterial({ diffuse: 0xff0000 });
+  it('a colour property can be changed in place, as three’s material.color can; color and diffuse are one Color', () => {
+    const m = new PhongModelMaterial({ color: 0xff0000 });
+    expect(m.color).toBe(m.diffuse);
     m.diffuse.setHex(0x00ff00);
     m.specular.multiplyScalar(0);
-    expect((m.uniforms.slDiffuse.value as Color).getHex()).toBe(0x00ff00);
-    expect((m.uniforms.slSpecular.value as Color).getHex()).toBe(0);
+    m.emissive.setHex(0x808080);
+    m.emissiveIntensity = 0.5;
+    draw(m);
+    expect((m.uniforms.diffuse.value as Color).getHex()).toBe(0x00ff00);
+    expect((m.uniforms.specular.value as Color).getHex()).toBe(0);
+    expect((m.uniforms.emissive.value as Color).r).toBeCloseTo(new Color(0x808080).r * 0.5, 6);
+  });
+
+  it('takes MeshPhongMaterial’s parameters by three’s names, with three’s defaults', async () => {
+    const { MeshPhongMaterial, BackSide, Vector2, ObjectSpaceNormalMap } = await import('three');
+    const three = new MeshPhongMaterial();
+    const ours = new PhongModelMaterial();
+    for (const k of ['side', 'transparent', 'opacity', 'alphaTest', 'fog', 'flatShading', 'combine', 'reflectivity', 'refractionRatio', 'bumpScale', 'normalMapType', 'forceSinglePass', 'depthWrite', 'dithering', 'shininess'] as const) {
+      expect([k, (ours as never)[k]]).toEqual([k, (three as never)[k]]);
+    }
+    expect(ours.specular.getHex()).toBe(three.specular.getHex());
+    expect(ours.normalScale.equals(three.normalScale)).toBe(true);
+    const normalMap = new Texture();
+    const m = new PhongModelMaterial({ name: 'brick', side: BackSide, transparent: true, opacity: 0.5, normalMap, normalMapType: ObjectSpaceNormalMap, normalScale: new Vector2(2, 3), userData: { a: 1 } });
+    expect([m.name, m.side, m.transparent, m.opacity, m.normalMap, m.normalMapType, m.normalScale.toArray(), m.userData]).toEqual(['brick', BackSide, true, 0.5, normalMap, ObjectSpaceNormalMap, [2, 3], { a: 1 }]);
+    expect(() => new PhongModelMaterial({ side: 7 as never })).toThrow(/option "side" got 7; allowed: one of THREE.FrontSide \(0\), THREE.BackSide \(1\), THREE.DoubleSide \(2\)/);
+    expect(() => new PhongModelMaterial({ normalMap: 'n.png' as never })).toThrow(/option "normalMap" got "n.png"; allowed: a THREE.Texture or null/);
+    expect(() => new PhongModelMaterial({ color: 0xff0000, diffuse: 0xff0000 })).toThrow(/only one of "color" and "diffuse"/);
   });
 
   it('options that need another program update the defines and needsUpdate', () => {
@@ -42,20 +69,28 @@ describe('PhongModelMaterial options', () => {
     expect(m.version).toBeGreaterThan(version);
     m.specularModel = 'blinn';
     expect('SL_SPECULAR_PHONG' in m.defines).toBe(false);
-    m.twoSided = false;
-    expect(m.side).toBe(FrontSide);
+    m.twoSided = true;
+    expect(m.side).toBe(DoubleSide);
+    const v = m.version;
     m.map = new Texture();
-    expect(m.defines.SL_MAP).toBe('');
-    expect(m.uniforms.slMap.value).toBe(m.map);
-    m.map = null;
-    expect('SL_MAP' in m.defines).toBe(false);
+    expect(m.version).toBeGreaterThan(v);
+    draw(m);
+    expect(m.uniforms.map.value).toBe(m.map);
+    m.brdf = 'three';
+    expect(m.defines.SL_BRDF_THREE).toBe('');
   });
 
-  it('its ambient colour is its own, not the diffuse one', () => {
+  it('ambient is null (the diffuse colour) by default, as three has it; a colour makes it the material’s own', () => {
     const m = new PhongModelMaterial({ diffuse: 0xff0000 });
-    expect(m.ambient.getHex()).toBe(0xffffff);
-    m.diffuse = new Color(0x0000ff);
-    expect(m.ambient.getHex()).toBe(0xffffff);
+    expect(m.ambient).toBe(null);
+    expect('SL_OWN_AMBIENT' in m.defines).toBe(false);
+    m.ambient = new Color(0x0000ff);
+    expect(m.defines.SL_OWN_AMBIENT).toBe('');
+    m.diffuse = new Color(0x00ff00);
+    expect(m.ambient.getHex()).toBe(0x0000ff);
+    m.ambient = null;
+    expect('SL_OWN_AMBIENT' in m.defines).toBe(false);
+    expect(() => new PhongModelMaterial({ ambient: 'nope' })).toThrow(/option "ambient" got "nope"; allowed: a colour .* or null/);
   });
 
   it('clone() and copy() carry every option, with their own uniforms', () => {
@@ -70,34 +105,68 @@ describe('PhongModelMaterial options', () => {
     expect(c.fixedLights[0].position.toArray()).toEqual([1, 2, 3]);
     c.diffuse = new Color(0);
     expect(m.diffuse.getHex()).toBe(0x336699);
-    expect(c.uniforms.slDiffuse).not.toBe(m.uniforms.slDiffuse);
+    expect(c.uniforms.diffuse).not.toBe(m.uniforms.diffuse);
+    // fixed lights make a material's light pack its own
+    draw(m);
+    draw(c);
     expect(c.uniforms.slLightData.value).not.toBe(m.uniforms.slLightData.value);
     expect((c.uniforms.slLightData.value as DataTexture).image.data).not.toBe((m.uniforms.slLightData.value as DataTexture).image.data);
   });
 
-  it('the lights are re-uploaded only when one changed, and their texture goes with dispose()', () => {
+  it('clone() keeps side, transparency and three’s parameters (glTF doubleSided survives)', async () => {
+    const { Vector2 } = await import('three');
+    const normalMap = new Texture();
+    const m = new PhongModelMaterial({ side: DoubleSide, transparent: true, opacity: 0.25, alphaTest: 0.5, normalMap, normalScale: new Vector2(1, -1), emissiveIntensity: 3, userData: { id: 4 } });
+    const c = m.clone();
+    expect([c.side, c.transparent, c.opacity, c.alphaTest, c.normalMap, c.normalScale.toArray(), c.emissiveIntensity, c.userData]).toEqual([DoubleSide, true, 0.25, 0.5, normalMap, [1, -1], 3, { id: 4 }]);
+    expect(c.normalScale).not.toBe(m.normalScale);
+  });
+
+  it('toJSON writes the options, not the uniforms and shader text, and MaterialLoader reads it back', async () => {
+    const { MaterialLoader } = await import('three');
+    MaterialLoader.registerMaterial('PhongModelMaterial', PhongModelMaterial);
+    const m = new PhongModelMaterial({ color: 0x336699, ambient: 0x112233, brdf: 'three', specularModel: 'phong', side: DoubleSide, transparent: true, fixedLights: [{ type: 'point', position: [1, 2, 3] }] });
+    const json = m.toJSON();
+    const text = JSON.stringify(json);
+    expect(text.length).toBeLessThan(3000);
+    expect(text).not.toContain('void main');
+    const back = new MaterialLoader().parse(JSON.parse(text)) as PhongModelMaterial;
+    expect(back).toBeInstanceOf(PhongModelMaterial);
+    expect([back.color.getHex(), back.ambient?.getHex(), back.brdf, back.specularModel, back.side, back.transparent, back.fixedLights[0].position.toArray()]).toEqual([0x336699, 0x112233, 'three', 'phong', DoubleSide, true, [1, 2, 3]]);
+  });
+
+  it('the lights are packed once per scene and frame for every material, and re-uploaded only when one changed', () => {
     const m = new PhongModelMaterial();
+    const other = new PhongModelMaterial();
     const scene = new Scene();
     const light = new PointLight(0xffffff, 2, 10, 1.5);
     light.position.set(1, 2, 3);
     scene.add(light);
     const camera = new PerspectiveCamera();
     let frame = 0;
-    const draw = () => {
+    const drawBoth = () => {
       scene.updateMatrixWorld();
       camera.updateMatrixWorld();
-      m.onBeforeRender({ info: { render: { frame: ++frame } } } as never, scene, camera);
+      draw(m, scene, camera, ++frame);
+      draw(other, scene, camera, frame);
     };
+    drawBoth();
     const data = m.uniforms.slLightData.value as DataTexture;
-    draw();
+    expect(other.uniforms.slLightData.value).toBe(data);
     expect(m.uniforms.slLightCount.value).toBe(1);
     expect(Array.from((data.image.data as Float32Array).subarray(0, 8))).toEqual([1, 2, 3, 1.5, 2, 2, 2, 0.1].map(Math.fround));
     const uploaded = data.version;
-    draw();
+    drawBoth();
     expect(data.version).toBe(uploaded);
     light.position.x = 4;
-    draw();
+    drawBoth();
     expect(data.version).toBe(uploaded + 1);
+  });
+
+  it('a material with fixed lights has its own light texture, and dispose() frees it', () => {
+    const m = new PhongModelMaterial({ fixedLights: [{ type: 'directional' }] });
+    draw(m);
+    const data = m.uniforms.slLightData.value as DataTexture;
     let disposed = false;
     data.addEventListener('dispose', () => (disposed = true));
     m.dispose();
@@ -139,7 +208,8 @@ describe('PhongModelMaterial bad input: the error names the option, the value an
     }).toThrow(/one of 'blinn', 'phong'/);
     expect(m.shininess).toBe(10);
     expect(m.specularModel).toBe('phong');
-    expect(m.uniforms.slShininess.value).toBe(10);
+    draw(m);
+    expect(m.uniforms.shininess.value).toBe(10);
   });
 
   it('setOptions validates all options before applying any', () => {

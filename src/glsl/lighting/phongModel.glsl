@@ -1,27 +1,15 @@
-// phongModel — the classic local lighting model, kept as two sums so that a surface colour
-// (vertex colour, texture, pattern) can multiply the diffuse and ambient part alone:
-//   color = add + scaled * surface
-//   scaled = c_a·l_a + c_d·Σ max(n·l,0)·c_light      add = c_e + c_s·Σ s·c_light
-// The lights are summed first (LightSums) and the material's colours multiply the sums once:
-// the same maths, but the loop over lights carries 6 floats instead of the whole material.
+// phongModel — the local lighting model, kept as light sums so that the material's colours
+// (uniform, vertex colour, texture, pattern) multiply them once, after the loop:
+//   brdf 'classic' (the lecture):  color = c_e + c_a·l_a + c_d·Σ max(n·l,0)·c_light + c_s·Σ s·c_light
+//   brdf 'three' (MeshPhongMaterial): the same sums with Lambert's 1/π and three's normalised
+//   Blinn-Phong with Schlick Fresnel (BRDF_BlinnPhong), which already holds c_s.
+// LightSums: ambient = l_a (irradiance from ambient, hemisphere and probe lights), diffuse =
+// Σ max(n·l,0)·c_light, specular = Σ s·c_light ('classic') or Σ (n·l)·c_light·BRDF ('three').
 // SL_SPECULAR_PHONG picks (e·r)^p, otherwise Blinn's (n·h)^p; SL_TWO_SIDED flips n towards each light.
-struct PhongSurface {
-  vec3 emissive;
-  vec3 ambient;
-  vec3 diffuse;
-  vec3 specular;
-  float shininess;
-};
-
 struct LightSums {
   vec3 ambient;
   vec3 diffuse;
   vec3 specular;
-};
-
-struct PhongTerms {
-  vec3 scaled;
-  vec3 add;
 };
 
 float specularTerm(vec3 n, vec3 l, vec3 e, float p) {
@@ -33,18 +21,33 @@ float specularTerm(vec3 n, vec3 l, vec3 e, float p) {
 }
 
 // Adds one light arriving from unit direction l with colour × intensity cl; p is the shininess.
-void phongLight(inout LightSums sums, vec3 n, vec3 l, vec3 e, vec3 cl, float p) {
+void slLight(inout LightSums sums, vec3 n, vec3 l, vec3 e, vec3 cl, vec3 specularColor, float p) {
 #ifdef SL_TWO_SIDED
   n = faceforward(n, -l, n);
 #endif
-  sums.diffuse += lambert(n, l) * cl;
+  float dotNL = lambert(n, l);
+  sums.diffuse += dotNL * cl;
+#ifdef SL_BRDF_THREE
+  sums.specular += dotNL * cl * BRDF_BlinnPhong(l, e, n, specularColor, p);
+#else
   sums.specular += specularTerm(n, l, e, p) * cl;
+#endif
 }
 
-PhongTerms phongTerms(PhongSurface s, LightSums sums) {
-  return PhongTerms(s.ambient * sums.ambient + s.diffuse * sums.diffuse, s.emissive + s.specular * sums.specular);
+// The BRDF's diffuse factor: 1/π for three's Lambert, 1 for the lecture's.
+vec3 slDiffuseBrdf(vec3 color) {
+#ifdef SL_BRDF_THREE
+  return BRDF_Lambert(color);
+#else
+  return color;
+#endif
 }
 
-vec3 phongColor(PhongTerms t, vec3 surface) {
-  return t.add + t.scaled * surface;
+// The specular sum times the material's c_s ('three' has it inside the sum already).
+vec3 slSpecularBrdf(vec3 sum, vec3 specularColor) {
+#ifdef SL_BRDF_THREE
+  return sum;
+#else
+  return sum * specularColor;
+#endif
 }

@@ -14,7 +14,8 @@ export interface SchemaControls {
 // What a control edits: colours as sRGB hex text (THREE.Color holds linear values, and a
 // picker must show what the user typed), vectors as their three numbers.
 function toControl(spec: ParamSpec, value: unknown): unknown {
-  if (spec.type === 'color') return `#${(value as Color).getHexString()}`;
+  // A nullable colour left at null (ambient: "the diffuse colour") shows white until picked.
+  if (spec.type === 'color') return value === null ? '#ffffff' : `#${(value as Color).getHexString()}`;
   return value;
 }
 

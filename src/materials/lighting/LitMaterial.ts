@@ -1,15 +1,11 @@
-import { Color, DoubleSide, FrontSide, type Camera, type Object3D, type Texture, type WebGLRenderer } from 'three';
+import { Color, DoubleSide, VSMShadowMap, BasicShadowMap, type Camera, type Object3D, type WebGLRenderer } from 'three';
 import type { ParamValue, Schema } from '../../params/schema';
+import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { createLightUniforms, lightSet, sceneLightsFor, updateLightUniforms, type FixedLight } from './lightUniforms';
+import { LightPack, lightPackFor, type FixedLight, type LightUniforms } from './lightPack';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
-
-const COLOR_UNIFORMS: Record<string, string> = {
-  emissive: 'slEmissive',
-  ambient: 'slAmbient',
-  diffuse: 'slDiffuse',
-  specular: 'slSpecular',
-};
+import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
+import { createShadowUniforms } from './shadowSlots';
 
 const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   specularModel: (v) => ['SL_SPECULAR_PHONG', v === 'phong'],
@@ -17,21 +13,32 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   space: (v) => ['SL_WORLD_SPACE', v === 'world'],
   twoSided: (v) => ['SL_TWO_SIDED', v === true],
   lightLoop: (v) => ['SL_UNROLLED_LIGHTS', v === 'unrolled'],
+  brdf: (v) => ['SL_BRDF_THREE', v === 'three'],
+  ambient: (v) => ['SL_OWN_AMBIENT', v !== null],
 };
 const UNROLLED_COUNT = 'SL_UNROLLED_LIGHT_COUNT';
+const LIGHT_UNIFORM_NAMES = Object.keys({ slAmbientLight: 0, slHemisphereGradient: 0, slLightProbe: 0, slLightData: 0, slLightCount: 0, ...createShadowUniforms() }) as (keyof LightUniforms)[];
+
+// renderer.shadowMap.type → the filter define (three's generateShadowMapTypeDefine: PCF unless Basic or VSM).
+const shadowTypeDefine = (type: number): string => (type === BasicShadowMap ? 'SL_SHADOWMAP_BASIC' : type === VSMShadowMap ? 'SL_SHADOWMAP_VSM' : 'SL_SHADOWMAP_PCF');
+const SHADOW_DEFINES = ['SL_SHADOWMAP_BASIC', 'SL_SHADOWMAP_VSM', 'SL_SHADOWMAP_PCF'];
 
 /**
  * The shared base of every material that can be lit by the classic model
- * (src/glsl/lighting): it owns the lighting options of LIGHTING_SCHEMA, reads three's
- * scene lights into fixed-size uniforms before each draw, and leaves the surface
- * colour to the subclass (SurfaceChunks).
+ * (src/glsl/lighting). Its shaders are three's meshphong, chunk for chunk (fog, clipping,
+ * log depth, maps, alpha test, dithering, tone mapping come with three's includes), with
+ * three's lights replaced by ours: read from the scene before each draw into a light
+ * texture shared by every material of the scene, so no change of lights ever needs a new
+ * program. The subclass gives the surface colour (SurfaceChunks).
  */
 export abstract class LitMaterial extends SchemaMaterial {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
+  declare private ownPack: LightPack | null;
+  declare readonly isLitMaterial: true;
 
-  protected constructor(owner: string, schema: Schema, options: object) {
-    super(owner, schema, options);
+  protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
+    super(owner, schema, options, threeParameters);
   }
 
   /** The subclass's surface colour code and its uniforms. */
@@ -48,16 +55,15 @@ export abstract class LitMaterial extends SchemaMaterial {
   protected initShader(): void {
     const { chunks, uniforms } = this.surface();
     this.uniforms = {
-      ...createLightUniforms(),
-      slEmissive: { value: new Color() },
+      ...createThreeUniforms(),
+      ...Object.fromEntries(LIGHT_UNIFORM_NAMES.map((k) => [k, { value: null }])),
       slAmbient: { value: new Color() },
-      slDiffuse: { value: new Color() },
-      slSpecular: { value: new Color() },
-      slShininess: { value: 30 },
-      opacity: { value: 1 },
       ...uniforms,
     };
     this.defines = {};
+    this.lights = false; // our lights: three's would tie the program to the light count
+    this.clipping = true;
+    Object.defineProperty(this, 'ownPack', { value: null, writable: true, configurable: true });
     this.setDefine('SL_LIT', this.isLit());
     this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
     this.writeLightCount(0);
@@ -72,38 +78,60 @@ export abstract class LitMaterial extends SchemaMaterial {
     this.needsUpdate = true;
   }
 
+  /** Sets or clears a define; a change needs another program (needsUpdate), no change costs nothing. */
   protected setDefine(name: string, on: boolean): void {
+    if (on === name in this.defines) return;
     if (on) this.defines[name] = '';
     else delete this.defines[name];
+    this.needsUpdate = true;
   }
 
   protected applyParam(name: string, value: ParamValue): void {
-    if (name in COLOR_UNIFORMS) {
-      // The property's Color is the uniform's value, so material.diffuse.set(…) works as in three.
-      this.uniforms[COLOR_UNIFORMS[name]].value = value;
-    } else if (name === 'shininess') {
-      this.uniforms.slShininess.value = value;
-    } else if (name in PROGRAM_DEFINES) {
+    if (name in PROGRAM_DEFINES) {
       const [define, on] = PROGRAM_DEFINES[name](value);
       this.setDefine(define, on);
-      // Two-sided lighting is pointless if back faces are culled.
-      if (name === 'twoSided') this.side = value ? DoubleSide : FrontSide;
-    } else if (name !== 'fixedLights') {
-      this.applySurfaceParam(name, value);
+      // The lecture's two-sided lighting needs the back faces drawn.
+      if (name === 'twoSided' && value) this.side = DoubleSide;
     }
+    if (name === 'ambient' && value !== null) this.uniforms.slAmbient.value = value;
+    else if (!(name in PROGRAM_DEFINES) && !['emissive', 'diffuse', 'specular', 'shininess', 'fixedLights'].includes(name)) this.applySurfaceParam(name, value);
+  }
+
+  /** three's name for the diffuse colour c_d: the same Color object as `diffuse`. */
+  get color(): Color {
+    return this.params?.diffuse as Color;
+  }
+  set color(value: unknown) {
+    if (this.params) this.setParam('diffuse', value);
   }
 
   override dispose(): void {
-    (this.uniforms.slLightData.value as Texture).dispose();
+    this.ownPack?.dispose();
     super.dispose();
   }
 
+  override copy(source: LitMaterial): this {
+    this.ownPack?.dispose();
+    return super.copy(source);
+  }
+
   override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
-    this.uniforms.opacity.value = this.opacity;
+    refreshThreeUniforms(this.uniforms, this as unknown as ThreeFields);
+    this.followRenderer(renderer);
     if (!this.isLit()) return;
-    const lights = sceneLightsFor(scene, camera, renderer.info.render.frame);
-    const set = lightSet(lights, this.params.fixedLights as unknown as FixedLight[], camera, this.params.space as 'view' | 'world');
-    const count = updateLightUniforms(this.uniforms as never, set);
-    if (this.params.lightLoop === 'unrolled') this.writeLightCount(count);
+    const fixed = this.params.fixedLights as unknown as FixedLight[];
+    const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, () => (this.ownPack ??= new LightPack()));
+    for (const k of LIGHT_UNIFORM_NAMES) this.uniforms[k].value = pack.uniforms[k].value;
+    if (this.params.lightLoop === 'unrolled') this.writeLightCount(pack.count);
+  }
+
+  // Renderer features that change our program, once each, as they change three's: shadows on or off, and their filter.
+  private followRenderer(renderer: WebGLRenderer): void {
+    const shadows = renderer.shadowMap.enabled && this.isLit() && this.params.shading === 'fragment';
+    this.setDefine('SL_SHADOWS', shadows);
+    const type = shadowTypeDefine(renderer.shadowMap.type);
+    for (const d of SHADOW_DEFINES) this.setDefine(d, shadows && d === type);
   }
 }
+
+Object.defineProperty(LitMaterial.prototype, 'isLitMaterial', { value: true });

@@ -3,65 +3,64 @@ import phongSpecular from '../../glsl/lighting/phongSpecular.glsl?raw';
 import blinnSpecular from '../../glsl/lighting/blinnSpecular.glsl?raw';
 import distanceAttenuation from '../../glsl/lighting/distanceAttenuation.glsl?raw';
 import spotAttenuation from '../../glsl/lighting/spotAttenuation.glsl?raw';
-import hemisphereIrradiance from '../../glsl/lighting/hemisphereIrradiance.glsl?raw';
 import hemisphereAmbient from '../../glsl/lighting/hemisphereAmbient.glsl?raw';
+import lightProbe from '../../glsl/lighting/lightProbe.glsl?raw';
 import eyeVector from '../../glsl/lighting/eyeVector.glsl?raw';
 import phongModel from '../../glsl/lighting/phongModel.glsl?raw';
 import sceneLights from '../../glsl/lighting/sceneLights.glsl?raw';
+import { NO_SHADOWS_PARS, shadowFragmentPars } from './shadowShaders';
 
 /** Every lighting function file by name, in dependency order. */
-export const LIGHTING_SOURCES = { lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereIrradiance, hemisphereAmbient, eyeVector, phongModel, sceneLights };
-/** The lighting function library as one string. */
-export const LIGHTING_GLSL = Object.values(LIGHTING_SOURCES).join('\n');
+export const LIGHTING_SOURCES = { lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereAmbient, lightProbe, eyeVector, phongModel, sceneLights };
+
+// The lights' uniforms (see sceneLights.glsl), declared here: library files declare none.
+const LIGHT_UNIFORMS = /* glsl */ `
+uniform vec3 slAmbientLight;
+uniform mat3 slHemisphereGradient;
+uniform vec3 slLightProbe[ 9 ];
+uniform highp sampler2D slLightData;
+uniform int slLightCount;
+`;
+
+/** The lighting function library as one string, with the uniforms it reads and `shadows` (slShadowOf). */
+export const lightingGlsl = (shadows: string): string => `${LIGHT_UNIFORMS}\n${shadows}\n${Object.values(LIGHTING_SOURCES).join('\n')}`;
+
+/** The lighting function library as one string (Gouraud stage: no shadows). */
+export const LIGHTING_GLSL = lightingGlsl(NO_SHADOWS_PARS);
 
 /**
- * What a material adds to the shared lit shader: its surface colour.
- * `fragment` must define `vec4 slSurfaceColor()`; its rgb multiplies c_d and c_a when lit
- * (or is the colour when unlit), its alpha is the output alpha. It may read the varyings
- * vSlUv (the geometry's uv), vSlPosition and vSlNormal (lighting space).
+ * A surface colour given by a function `vec4 slSurfaceColor()` (in `fragmentPars`): lit, it
+ * multiplies c_d and c_a as a map does; unlit, it is the colour.
+ */
+export const SURFACE_COLOR_MAP = /* glsl */ `
+  vec4 slSurface = slSurfaceColor();
+#ifdef SL_LIT
+  diffuseColor *= slSurface;
+  slAmbientSurface = slSurface.rgb;
+#else
+  diffuseColor = vec4( slSurface.rgb, diffuseColor.a * slSurface.a );
+#endif
+`;
+
+/**
+ * What a material adds to the shared shader: its surface colour.
+ * - `fragmentPars`: declarations; `fragmentMap` replaces three's `#include <map_fragment>`
+ *   and must multiply `diffuseColor` by the surface and set `slAmbientSurface` (the part of
+ *   the colour an own ambient colour c_a multiplies). Without it three's map_fragment runs.
+ *   It may read `vSlUv`, the geometry's uv.
+ * - `vertexPars`, `vertexBegin`: the vertex stage; vertexBegin runs after three's
+ *   begin_vertex/morph/skinning/displacement chunks and may change `transformed`
+ *   (object space) using `objectNormal`. A height map goes here.
  */
 export interface SurfaceChunks {
-  fragment: string;
+  fragmentPars?: string;
+  fragmentMap?: string;
   vertexPars?: string;
-  /**
-   * Runs first in the vertex shader and may change `slObjectPosition` and `slObjectNormal`
-   * (object space; start as the attributes): everything after — gl_Position, the lighting
-   * position and normal, Gouraud lighting — uses them. A displacement map goes here.
-   */
   vertexBegin?: string;
-  vertexMain?: string;
 }
 
-// Shared by both stages: the material's terms and the eye vector in the lighting space.
-// Colour per vertex comes from the colour attribute (vertexColors, RGB or RGBA), an
-// InstancedMesh's instanceColor or a BatchedMesh's colours — three defines these
-// differently in each stage, but SL_COLOR comes out the same in both.
-const COMMON = /* glsl */ `
-#if defined(USE_COLOR) || defined(USE_COLOR_ALPHA) || defined(USE_INSTANCING_COLOR) || defined(USE_BATCHING_COLOR)
-#define SL_COLOR
-#endif
-varying vec2 vSlUv;
-varying vec3 vSlPosition;
-varying vec3 vSlNormal;
-#ifdef SL_COLOR
-varying vec4 vSlColor;
-#endif
-#if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
-varying vec3 vSlScaled;
-varying vec3 vSlAdd;
-#endif
-#ifdef SL_LIT
-${LIGHTING_GLSL}
-uniform vec3 slEmissive;
-uniform vec3 slAmbient;
-uniform vec3 slDiffuse;
-uniform vec3 slSpecular;
-uniform float slShininess;
-
-PhongSurface slSurface() {
-  return PhongSurface(slEmissive, slAmbient, slDiffuse, slSpecular, slShininess);
-}
-
+// The lighting space: view (three's) or world (SL_WORLD_SPACE), for both stages.
+const SPACE = /* glsl */ `
 vec3 slEyeVector(vec3 p) {
 #ifdef SL_WORLD_SPACE
   return eyeVectorWorld(p, cameraPosition, viewMatrix, isOrthographic);
@@ -69,110 +68,250 @@ vec3 slEyeVector(vec3 p) {
   return eyeVectorView(p, isOrthographic);
 #endif
 }
+`;
+
+const VERTEX_LIGHTING_PARS = /* glsl */ `
+#if defined( SL_LIT ) && defined( SL_VERTEX_SHADING )
+#include <bsdfs>
+#include <lights_pars_begin>
+${LIGHTING_GLSL}
+${SPACE}
+uniform vec3 specular;
+uniform float shininess;
+varying vec3 vSlAmbient;
+varying vec3 vSlDiffuse;
+varying vec3 vSlSpecular;
 #endif
 `;
 
-// three's own chunks for morph targets, skinning and batching: with them any Mesh,
-// SkinnedMesh, InstancedMesh or BatchedMesh draws with these materials.
+// Gouraud: the light sums at the vertex, interpolated; the material's colours (and maps)
+// multiply them per fragment, as they would the per-fragment sums.
+const VERTEX_LIGHTING = /* glsl */ `
+#if defined( SL_LIT ) && defined( SL_VERTEX_SHADING )
+#ifdef SL_WORLD_SPACE
+  vec3 slP = slWorldPosition.xyz;
+  vec3 slN = transformNormalByInverseViewMatrix(transformedNormal, viewMatrix);
+#else
+  vec3 slP = mvPosition.xyz;
+  vec3 slN = normalize(transformedNormal);
+#endif
+  LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
+  vSlAmbient = slSums.ambient;
+  vSlDiffuse = slSums.diffuse;
+  vSlSpecular = slSums.specular;
+#endif
+`;
+
+/** three's meshphong vertex shader, chunk for chunk, with the lighting space and Gouraud lighting added. */
 export function litVertexShader(surface: SurfaceChunks): string {
-  return /* glsl */ `${COMMON}
+  return /* glsl */ `#define PHONG
+varying vec3 vViewPosition;
+varying vec2 vSlUv;
+varying vec3 vSlWorldPosition;
+#ifdef SL_SHADOWS
+varying vec3 vSlShadowNormal;
+#endif
+#include <common>
 #include <batching_pars_vertex>
+#include <uv_pars_vertex>
+#include <displacementmap_pars_vertex>
+#include <envmap_pars_vertex>
+#include <color_pars_vertex>
+#include <fog_pars_vertex>
+#include <normal_pars_vertex>
 #include <morphtarget_pars_vertex>
 #include <skinning_pars_vertex>
+#include <logdepthbuf_pars_vertex>
+#include <clipping_planes_pars_vertex>
+${VERTEX_LIGHTING_PARS}
 ${surface.vertexPars ?? ''}
 void main() {
   vSlUv = uv;
+#include <uv_vertex>
+#include <color_vertex>
+#include <morphcolor_vertex>
 #include <batching_vertex>
+#include <beginnormal_vertex>
 #include <morphinstance_vertex>
-  vec3 objectNormal = vec3(normal);
 #include <morphnormal_vertex>
 #include <skinbase_vertex>
 #include <skinnormal_vertex>
-  vec3 transformed = vec3(position);
+#include <defaultnormal_vertex>
+#include <normal_vertex>
+#include <begin_vertex>
 #include <morphtarget_vertex>
 #include <skinning_vertex>
-  vec3 slObjectPosition = transformed;
-  vec3 slObjectNormal = objectNormal;
+#include <displacementmap_vertex>
 ${surface.vertexBegin ?? ''}
-#if defined(USE_INSTANCING) || defined(USE_BATCHING)
-  // The instance's own transform comes before the object's (as three's project_vertex).
-  mat4 slInstance = mat4(1.0);
+#include <project_vertex>
+#include <logdepthbuf_vertex>
+#include <clipping_planes_vertex>
+  vViewPosition = - mvPosition.xyz;
+  // three's worldpos_vertex, unconditionally: world-space lighting and shadows read it
+  vec4 slWorldPosition = vec4( transformed, 1.0 );
 #ifdef USE_BATCHING
-  slInstance = batchingMatrix;
+  slWorldPosition = batchingMatrix * slWorldPosition;
 #endif
 #ifdef USE_INSTANCING
-  slInstance = instanceMatrix * slInstance;
+  slWorldPosition = instanceMatrix * slWorldPosition;
 #endif
-  slObjectPosition = (slInstance * vec4(slObjectPosition, 1.0)).xyz;
-  slObjectNormal = transpose(inverse(mat3(slInstance))) * slObjectNormal;
+  slWorldPosition = modelMatrix * slWorldPosition;
+  vSlWorldPosition = slWorldPosition.xyz;
+#ifdef SL_SHADOWS
+  // as three's shadowmap_vertex: the world normal the shadow lookup is offset along
+  vSlShadowNormal = transformNormalByInverseViewMatrix( transformedNormal, viewMatrix );
 #endif
-  vec4 mvPosition = modelViewMatrix * vec4(slObjectPosition, 1.0);
-  gl_Position = projectionMatrix * mvPosition;
-#ifdef SL_WORLD_SPACE
-  vSlPosition = (modelMatrix * vec4(slObjectPosition, 1.0)).xyz;
-  vSlNormal = normalize(transpose(inverse(mat3(modelMatrix))) * slObjectNormal);
-#else
-  vSlPosition = mvPosition.xyz;
-  vSlNormal = normalize(normalMatrix * slObjectNormal);
-#endif
-#ifdef SL_COLOR
-  vSlColor = vec4(1.0);
-#ifdef USE_COLOR_ALPHA
-  vSlColor *= color;
-#elif defined(USE_COLOR)
-  vSlColor.rgb *= color;
-#endif
-#ifdef USE_INSTANCING_COLOR
-  vSlColor.rgb *= instanceColor.rgb;
-#endif
-#ifdef USE_BATCHING_COLOR
-  vSlColor *= getBatchingColor(getIndirectIndex(gl_DrawID));
-#endif
-  // Morph-target colours: three's own chunk, applied to our colour as three applies it to vColor.
-#define vColor vSlColor
-#include <morphcolor_vertex>
-#undef vColor
-#endif
-#if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
-  // Gouraud: the whole model at the vertex, vertex colour included; only colours are interpolated.
-  PhongTerms t = phongSceneLights(slSurface(), vSlPosition, vSlNormal, slEyeVector(vSlPosition));
-#ifdef SL_COLOR
-  t.scaled *= vSlColor.rgb;
-#endif
-  vSlScaled = t.scaled;
-  vSlAdd = t.add;
-#endif
-${surface.vertexMain ?? ''}
+  vec4 worldPosition = slWorldPosition;
+#include <envmap_vertex>
+#include <fog_vertex>
+${VERTEX_LIGHTING}
 }
 `;
 }
 
-export function litFragmentShader(surface: SurfaceChunks): string {
-  return /* glsl */ `${COMMON}
-uniform float opacity;
-${surface.fragment}
-void main() {
-  vec4 surface = slSurfaceColor();
-#ifdef SL_COLOR
-#if defined(SL_LIT) && defined(SL_VERTEX_SHADING)
-  surface.a *= vSlColor.a;
-#else
-  surface *= vSlColor;
-#endif
-#endif
-#ifdef SL_LIT
+// three's lights_fragment_begin for our lights: the geometry, the light sums (per fragment,
+// or the Gouraud ones from the vertex) and the irradiance that lights_fragment_end reads.
+const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
+  vec3 geometryPosition = - vViewPosition;
+  vec3 geometryNormal = normal;
+  vec3 geometryViewDir = ( isOrthographic ) ? vec3( 0, 0, 1 ) : normalize( vViewPosition );
+  vec3 geometryClearcoatNormal = vec3( 0.0 );
 #ifdef SL_VERTEX_SHADING
-  PhongTerms t = PhongTerms(vSlScaled, vSlAdd);
+  LightSums slSums = LightSums(vSlAmbient, vSlDiffuse, vSlSpecular);
 #else
-  PhongTerms t = phongSceneLights(slSurface(), vSlPosition, normalize(vSlNormal), slEyeVector(vSlPosition));
-#endif
-  vec3 color = phongColor(t, surface.rgb);
+  slComputeShadows(vSlWorldPosition);
+#ifdef SL_WORLD_SPACE
+  vec3 slP = vSlWorldPosition;
+  vec3 slN = transformNormalByInverseViewMatrix(normal, viewMatrix);
 #else
-  vec3 color = surface.rgb;
+  vec3 slP = geometryPosition;
+  vec3 slN = normal;
 #endif
-  gl_FragColor = vec4(color, surface.a * opacity);
+  LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), material.specularColor, material.specularShininess);
+#endif
+  reflectedLight.directDiffuse += slSums.diffuse * slDiffuseBrdf(material.diffuseColor);
+  reflectedLight.directSpecular += slSpecularBrdf(slSums.specular, material.specularColor) * material.specularStrength;
+  vec3 iblIrradiance = vec3( 0.0 );
+  vec3 irradiance = slSums.ambient;
+`;
+
+const FRAGMENT_LIGHTING_PARS = /* glsl */ `
+#ifdef SL_LIT
+#include <bsdfs>
+#include <lights_pars_begin>
+#ifdef SL_VERTEX_SHADING
+${LIGHTING_GLSL}
+varying vec3 vSlAmbient;
+varying vec3 vSlDiffuse;
+varying vec3 vSlSpecular;
+#else
+${lightingGlsl(shadowFragmentPars())}
+#endif
+${SPACE}
+uniform vec3 slAmbient;
+// The surface part of the colour (map, vertex colour, pattern …) without c_d: an own c_a multiplies it.
+vec3 slAmbientSurface = vec3( 1.0 );
+struct BlinnPhongMaterial {
+  vec3 diffuseColor;
+  vec3 specularColor;
+  float specularShininess;
+  float specularStrength;
+};
+// c_a × l_a: c_a is the diffuse colour, or (SL_OWN_AMBIENT) the material's own times the surface.
+void RE_IndirectDiffuse_Sl( const in vec3 irradiance, const in vec3 geometryPosition, const in vec3 geometryNormal, const in vec3 geometryViewDir, const in vec3 geometryClearcoatNormal, const in BlinnPhongMaterial material, inout ReflectedLight reflectedLight ) {
+#ifdef SL_OWN_AMBIENT
+  reflectedLight.indirectDiffuse += irradiance * slDiffuseBrdf( slAmbient * slAmbientSurface );
+#else
+  reflectedLight.indirectDiffuse += irradiance * slDiffuseBrdf( material.diffuseColor );
+#endif
+}
+#define RE_IndirectDiffuse RE_IndirectDiffuse_Sl
+#endif
+`;
+
+// Lit: three's accumulation with our lights. Unlit: the surface colour as it is (MeshBasicMaterial).
+const FRAGMENT_SHADING = /* glsl */ `
+#ifdef SL_LIT
+#include <lights_phong_fragment>
+${LIGHTS_FRAGMENT_BEGIN}
+#include <lights_fragment_maps>
+#include <lights_fragment_end>
+#include <aomap_fragment>
+  vec3 outgoingLight = reflectedLight.directDiffuse + reflectedLight.indirectDiffuse + reflectedLight.directSpecular + reflectedLight.indirectSpecular + totalEmissiveRadiance;
+#else
+  reflectedLight.indirectDiffuse += vec3( 1.0 );
+#include <aomap_fragment>
+  vec3 outgoingLight = reflectedLight.indirectDiffuse * diffuseColor.rgb;
+#endif
+`;
+
+// Three's map_fragment, then the map's colour for an own ambient colour.
+const PHONG_MAP = /* glsl */ `
+#include <map_fragment>
+#ifdef USE_MAP
+  slAmbientSurface = sampledDiffuseColor.rgb;
+#endif
+`;
+
+/** three's meshphong fragment shader, chunk for chunk, with our lights and the material's surface. */
+export function litFragmentShader(surface: SurfaceChunks): string {
+  return /* glsl */ `#define PHONG
+uniform vec3 diffuse;
+uniform vec3 emissive;
+uniform vec3 specular;
+uniform float shininess;
+uniform float opacity;
+varying vec3 vViewPosition;
+varying vec2 vSlUv;
+varying vec3 vSlWorldPosition;
+#include <common>
+#include <dithering_pars_fragment>
+#include <color_pars_fragment>
+#include <uv_pars_fragment>
+#include <map_pars_fragment>
+#include <alphamap_pars_fragment>
+#include <alphatest_pars_fragment>
+#include <alphahash_pars_fragment>
+#include <aomap_pars_fragment>
+#include <lightmap_pars_fragment>
+#include <emissivemap_pars_fragment>
+#include <envmap_common_pars_fragment>
+#include <envmap_pars_fragment>
+#include <fog_pars_fragment>
+${FRAGMENT_LIGHTING_PARS}
+#include <normal_pars_fragment>
+#include <bumpmap_pars_fragment>
+#include <normalmap_pars_fragment>
+#include <specularmap_pars_fragment>
+#include <logdepthbuf_pars_fragment>
+#include <clipping_planes_pars_fragment>
+${surface.fragmentPars ?? ''}
+void main() {
+  vec4 diffuseColor = vec4( diffuse, opacity );
+#include <clipping_planes_fragment>
+  ReflectedLight reflectedLight = ReflectedLight( vec3( 0.0 ), vec3( 0.0 ), vec3( 0.0 ), vec3( 0.0 ) );
+  vec3 totalEmissiveRadiance = emissive;
+#include <logdepthbuf_fragment>
+${surface.fragmentMap ?? PHONG_MAP}
+#include <color_fragment>
+#if defined( SL_LIT ) && ( defined( USE_COLOR ) || defined( USE_COLOR_ALPHA ) )
+  slAmbientSurface *= vColor.rgb;
+#endif
+#include <alphamap_fragment>
+#include <alphatest_fragment>
+#include <alphahash_fragment>
+#include <specularmap_fragment>
+#include <normal_fragment_begin>
+#include <normal_fragment_maps>
+#include <emissivemap_fragment>
+${FRAGMENT_SHADING}
+#include <envmap_fragment>
+#include <opaque_fragment>
 #include <tonemapping_fragment>
 #include <colorspace_fragment>
+#include <fog_fragment>
+#include <premultiplied_alpha_fragment>
+#include <dithering_fragment>
 }
 `;
 }

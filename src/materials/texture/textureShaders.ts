@@ -5,7 +5,7 @@ import mipLevelFromGradients from '../../glsl/texture/mipLevelFromGradients.glsl
 import mipLevel from '../../glsl/texture/mipLevel.glsl?raw';
 import levelColor from '../../glsl/texture/levelColor.glsl?raw';
 import displaceByHeight from '../../glsl/texture/displaceByHeight.glsl?raw';
-import type { SurfaceChunks } from '../lighting/litShaders';
+import { SURFACE_COLOR_MAP, type SurfaceChunks } from '../lighting/litShaders';
 
 /** Every texture GLSL function file by its function's name (src/glsl/texture), in dependency order. */
 export const TEXTURE_SOURCES = { sampleBias, sampleLevel, sampleGrad, mipLevelFromGradients, mipLevel, levelColor, displaceByHeight } as const;
@@ -56,6 +56,8 @@ vec4 slSurfaceColor() {
 // It runs first (vertexBegin), so the projection, the lighting position and Gouraud
 // lighting all see the displaced vertex.
 const VERTEX_PARS = /* glsl */ `
+// The height map is ours (read at an explicit level), not three's displacementmap chunk.
+#undef USE_DISPLACEMENTMAP
 #ifdef SL_DISPLACEMENT
 ${sampleLevel}
 ${displaceByHeight}
@@ -70,8 +72,8 @@ const VERTEX_BEGIN = /* glsl */ `
 #ifdef SL_DISPLACEMENT
   vec2 heightUv = (slDisplacementTransform * vec3(uv, 1.0)).xy;
   float height = sampleLevel(slDisplacementMap, heightUv, slDisplacementLevel).r;
-  slObjectPosition = displaceByHeight(slObjectPosition, slObjectNormal, height, slDisplacementScale);
+  transformed = displaceByHeight(transformed, objectNormal, height, slDisplacementScale);
 #endif
 `;
 
-export const TEXTURE_SURFACE: SurfaceChunks = { fragment: FRAGMENT, vertexPars: VERTEX_PARS, vertexBegin: VERTEX_BEGIN };
+export const TEXTURE_SURFACE: SurfaceChunks = { fragmentPars: FRAGMENT, fragmentMap: SURFACE_COLOR_MAP, vertexPars: VERTEX_PARS, vertexBegin: VERTEX_BEGIN };

@@ -24,7 +24,8 @@ function materialOf(spec: LightingSceneSpec) {
   const o = validateOptions('reference', PHONG_MODEL_SCHEMA, spec.material, '', true);
   const surface: PhongSurface = {
     emissive: rgb(o.emissive as Color),
-    ambient: rgb(o.ambient as Color),
+    // ambient null: three's convention, c_a is the diffuse colour
+    ambient: rgb((o.ambient ?? o.diffuse) as Color),
     diffuse: rgb(o.diffuse as Color),
     specular: rgb(o.specular as Color),
     shininess: o.shininess as number,

@@ -109,7 +109,7 @@ function renderAgainstPlainMesh(
   const r = renderer(spec.size, spec.size);
   const plain = new PhongModelMaterial({ ...spec.material });
   plain.diffuse.multiply(tint);
-  plain.ambient.multiply(tint);
+  plain.ambient?.multiply(tint); // null: the ambient colour is the (tinted) diffuse one
   const a = buildLightingScene(spec, plain);
   a.mesh.applyMatrix4(transform);
   const meshPixels = renderPixels(r, a.scene, a.camera);

@@ -1,0 +1,100 @@
+import { ShaderChunk } from 'three';
+import { SHADOW_BUDGET } from '../../params/lighting';
+
+/** Shadow slots: 0 … 3 directional and spot lights (2D maps), 4 … 5 point lights (cube maps), 6 none. */
+export const SHADOW_SLOTS_2D = SHADOW_BUDGET.directionalAndSpot;
+export const SHADOW_SLOTS_POINT = SHADOW_BUDGET.point;
+export const NO_SHADOW_SLOT = SHADOW_SLOTS_2D + SHADOW_SLOTS_POINT;
+
+/**
+ * three's own shadow filters (getShadow: Basic, PCF, VSM; getPointShadow), taken from its
+ * shadowmap_pars_fragment chunk with the scene-dependent names renamed: three writes its
+ * light counts into NUM_* and defines USE_SHADOWMAP from the shadows present when a program
+ * is built, which would tie our program to one light set. Ours are fixed (the budget) and
+ * the filter type follows renderer.shadowMap.type (SL_SHADOWMAP_*). The maths stays three's.
+ */
+function threeShadowFunctions(): string {
+  return ShaderChunk.shadowmap_pars_fragment
+    .replaceAll('USE_SHADOWMAP', 'SL_SHADOWS')
+    .replaceAll('SHADOWMAP_TYPE_', 'SL_SHADOWMAP_')
+    .replaceAll('NUM_SPOT_LIGHT_COORDS', '0')
+    .replaceAll('NUM_SPOT_LIGHT_MAPS', '0')
+    .replaceAll('NUM_SUN_LIGHT_SHADOWS', '0')
+    .replaceAll('NUM_DIR_LIGHT_SHADOWS', '0')
+    .replaceAll('NUM_SPOT_LIGHT_SHADOWS', '0')
+    // keeps getPointShadow; its one-element uniform arrays are never read, so never active
+    .replaceAll('NUM_POINT_LIGHT_SHADOWS', '1');
+}
+
+// One slot's shadow: the fragment's world position pushed along the world normal by the
+// slot's normalBias, into the light's shadow space, filtered as three filters it.
+const slot2D = (i: number) => /* glsl */ `
+  slShadows[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
+const slotPoint = (i: number) => /* glsl */ `
+  slShadows[${SHADOW_SLOTS_2D + i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
+const range = (n: number) => Array.from({ length: n }, (_, i) => i);
+
+/** The fragment shader's shadow code: uniforms, three's filters, and slShadowOf(slot). */
+export function shadowFragmentPars(): string {
+  return /* glsl */ `
+#define SL_NO_SHADOW ${NO_SHADOW_SLOT}
+float slShadows[${NO_SHADOW_SLOT + 1}];
+float slShadowOf(int slot) {
+  return slShadows[slot];
+}
+#ifdef SL_SHADOWS
+${threeShadowFunctions()}
+#if defined( SL_SHADOWMAP_PCF )
+uniform sampler2DShadow slShadowMap[${SHADOW_SLOTS_2D}];
+uniform samplerCubeShadow slPointShadowMap[${SHADOW_SLOTS_POINT}];
+#define SL_SHADOW_2D sampler2DShadow
+#define SL_SHADOW_CUBE samplerCubeShadow
+#else
+uniform sampler2D slShadowMap[${SHADOW_SLOTS_2D}];
+uniform samplerCube slPointShadowMap[${SHADOW_SLOTS_POINT}];
+#define SL_SHADOW_2D sampler2D
+#define SL_SHADOW_CUBE samplerCube
+#endif
+uniform mat4 slShadowMatrix[${NO_SHADOW_SLOT}];
+// x intensity (0 for an empty slot), y bias, z normalBias, w radius
+uniform vec4 slShadowParams[${NO_SHADOW_SLOT}];
+// xy map size; zw the shadow camera's near and far (point lights)
+uniform vec4 slShadowMapSize[${NO_SHADOW_SLOT}];
+varying vec3 vSlShadowNormal;
+
+float slShadowFactor2D(SL_SHADOW_2D map, int i, vec3 worldPosition, vec3 worldNormal) {
+  vec4 p = slShadowParams[i];
+  vec4 coord = slShadowMatrix[i] * vec4(worldPosition + worldNormal * p.z, 1.0);
+  return getShadow(map, slShadowMapSize[i].xy, p.x, p.y, p.w, coord);
+}
+
+float slShadowFactorPoint(SL_SHADOW_CUBE map, int i, vec3 worldPosition, vec3 worldNormal) {
+#if defined( SL_SHADOWMAP_PCF ) || defined( SL_SHADOWMAP_BASIC )
+  vec4 p = slShadowParams[i];
+  vec4 size = slShadowMapSize[i];
+  vec4 coord = slShadowMatrix[i] * vec4(worldPosition + worldNormal * p.z, 1.0);
+  return getPointShadow(map, size.xy, p.x, p.y, p.w, coord, size.z, size.w);
+#else
+  return 1.0; // three has no VSM shadows for point lights
+#endif
+}
+#endif
+
+void slComputeShadows(vec3 worldPosition) {
+  for (int i = 0; i <= SL_NO_SHADOW; i++) slShadows[i] = 1.0;
+#ifdef SL_SHADOWS
+  if (!receiveShadow) return;
+  vec3 worldNormal = vSlShadowNormal;
+${range(SHADOW_SLOTS_2D).map(slot2D).join('')}
+${range(SHADOW_SLOTS_POINT).map(slotPoint).join('')}
+#endif
+}
+`;
+}
+
+/** Outside the fragment stage (Gouraud lighting) shadows are not evaluated: every factor is 1. */
+export const NO_SHADOWS_PARS = /* glsl */ `
+float slShadowOf(int slot) {
+  return 1.0;
+}
+`;
