@@ -127,7 +127,7 @@ export abstract class LitMaterial extends SchemaMaterial {
 
   // Renderer features that change our program, once each, as they change three's: shadows on or off, and their filter.
   private followRenderer(renderer: WebGLRenderer): void {
-    const shadows = renderer.shadowMap.enabled && this.isLit() && this.params.shading === 'fragment';
+    const shadows = renderer.shadowMap.enabled && this.isLit();
     this.setDefine('SL_SHADOWS', shadows);
     const type = shadowTypeDefine(renderer.shadowMap.type);
     for (const d of SHADOW_DEFINES) this.setDefine(d, shadows && d === type);

@@ -8,7 +8,7 @@ import lightProbe from '../../glsl/lighting/lightProbe.glsl?raw';
 import eyeVector from '../../glsl/lighting/eyeVector.glsl?raw';
 import phongModel from '../../glsl/lighting/phongModel.glsl?raw';
 import sceneLights from '../../glsl/lighting/sceneLights.glsl?raw';
-import { NO_SHADOWS_PARS, shadowFragmentPars } from './shadowShaders';
+import { shadowPars } from './shadowShaders';
 
 /** Every lighting function file by name, in dependency order. */
 export const LIGHTING_SOURCES = { lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereAmbient, lightProbe, eyeVector, phongModel, sceneLights };
@@ -22,11 +22,11 @@ uniform highp sampler2D slLightData;
 uniform int slLightCount;
 `;
 
-/** The lighting function library as one string, with the uniforms it reads and `shadows` (slShadowOf). */
-export const lightingGlsl = (shadows: string): string => `${LIGHT_UNIFORMS}\n${shadows}\n${Object.values(LIGHTING_SOURCES).join('\n')}`;
+/** The lighting function library as one string, with the uniforms and shadows (slShadowOf) it reads in that stage. */
+export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => `${LIGHT_UNIFORMS}\n${shadowPars(stage)}\n${Object.values(LIGHTING_SOURCES).join('\n')}`;
 
-/** The lighting function library as one string (Gouraud stage: no shadows). */
-export const LIGHTING_GLSL = lightingGlsl(NO_SHADOWS_PARS);
+/** The lighting function library as one string. */
+export const LIGHTING_GLSL = lightingGlsl('fragment');
 
 /**
  * A surface colour given by a function `vec4 slSurfaceColor()` (in `fragmentPars`): lit, it
@@ -74,7 +74,7 @@ const VERTEX_LIGHTING_PARS = /* glsl */ `
 #if defined( SL_LIT ) && defined( SL_VERTEX_SHADING )
 #include <bsdfs>
 #include <lights_pars_begin>
-${LIGHTING_GLSL}
+${lightingGlsl('vertex')}
 ${SPACE}
 uniform vec3 specular;
 uniform float shininess;
@@ -95,6 +95,9 @@ const VERTEX_LIGHTING = /* glsl */ `
   vec3 slP = mvPosition.xyz;
   vec3 slN = normalize(transformedNormal);
 #endif
+#ifdef SL_SHADOWS
+  slComputeShadows(slWorldPosition.xyz, vSlShadowNormal);
+#endif
   LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
   vSlAmbient = slSums.ambient;
   vSlDiffuse = slSums.diffuse;
@@ -108,9 +111,7 @@ export function litVertexShader(surface: SurfaceChunks): string {
 varying vec3 vViewPosition;
 varying vec2 vSlUv;
 varying vec3 vSlWorldPosition;
-#ifdef SL_SHADOWS
 varying vec3 vSlShadowNormal;
-#endif
 #include <common>
 #include <batching_pars_vertex>
 #include <uv_pars_vertex>
@@ -157,10 +158,8 @@ ${surface.vertexBegin ?? ''}
 #endif
   slWorldPosition = modelMatrix * slWorldPosition;
   vSlWorldPosition = slWorldPosition.xyz;
-#ifdef SL_SHADOWS
   // as three's shadowmap_vertex: the world normal the shadow lookup is offset along
   vSlShadowNormal = transformNormalByInverseViewMatrix( transformedNormal, viewMatrix );
-#endif
   vec4 worldPosition = slWorldPosition;
 #include <envmap_vertex>
 #include <fog_vertex>
@@ -179,7 +178,7 @@ const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
 #ifdef SL_VERTEX_SHADING
   LightSums slSums = LightSums(vSlAmbient, vSlDiffuse, vSlSpecular);
 #else
-  slComputeShadows(vSlWorldPosition);
+  slComputeShadows(vSlWorldPosition, vSlShadowNormal);
 #ifdef SL_WORLD_SPACE
   vec3 slP = vSlWorldPosition;
   vec3 slN = transformNormalByInverseViewMatrix(normal, viewMatrix);
@@ -199,13 +198,11 @@ const FRAGMENT_LIGHTING_PARS = /* glsl */ `
 #ifdef SL_LIT
 #include <bsdfs>
 #include <lights_pars_begin>
+${lightingGlsl('fragment')}
 #ifdef SL_VERTEX_SHADING
-${LIGHTING_GLSL}
 varying vec3 vSlAmbient;
 varying vec3 vSlDiffuse;
 varying vec3 vSlSpecular;
-#else
-${lightingGlsl(shadowFragmentPars())}
 #endif
 ${SPACE}
 uniform vec3 slAmbient;
@@ -264,6 +261,7 @@ uniform float opacity;
 varying vec3 vViewPosition;
 varying vec2 vSlUv;
 varying vec3 vSlWorldPosition;
+varying vec3 vSlShadowNormal;
 #include <common>
 #include <dithering_pars_fragment>
 #include <color_pars_fragment>

@@ -13,8 +13,11 @@ export const NO_SHADOW_SLOT = SHADOW_SLOTS_2D + SHADOW_SLOTS_POINT;
  * is built, which would tie our program to one light set. Ours are fixed (the budget) and
  * the filter type follows renderer.shadowMap.type (SL_SHADOWMAP_*). The maths stays three's.
  */
-function threeShadowFunctions(): string {
-  return ShaderChunk.shadowmap_pars_fragment
+function threeShadowFunctions(stage: Stage): string {
+  const chunk = ShaderChunk.shadowmap_pars_fragment;
+  // The vertex stage has no pixel to take PCF's noise rotation from (one fixed rotation),
+  // and three defines textureCube for fragment shaders only.
+  return (stage === 'vertex' ? chunk.replaceAll('gl_FragCoord.xy', 'vec2( 0.0 )').replaceAll('textureCube(', 'texture(') : chunk)
     .replaceAll('USE_SHADOWMAP', 'SL_SHADOWS')
     .replaceAll('SHADOWMAP_TYPE_', 'SL_SHADOWMAP_')
     .replaceAll('NUM_SPOT_LIGHT_COORDS', '0')
@@ -34,8 +37,14 @@ const slotPoint = (i: number) => /* glsl */ `
   slShadows[${SHADOW_SLOTS_2D + i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
 const range = (n: number) => Array.from({ length: n }, (_, i) => i);
 
-/** The fragment shader's shadow code: uniforms, three's filters, and slShadowOf(slot). */
-export function shadowFragmentPars(): string {
+type Stage = 'vertex' | 'fragment';
+
+/**
+ * The shadow code of a stage: uniforms, three's filters, slComputeShadows(worldPosition)
+ * and slShadowOf(slot). Per fragment as three does it; in the vertex stage for Gouraud
+ * lighting, where the shadow is one more term of the model evaluated at the vertex.
+ */
+export function shadowPars(stage: Stage): string {
   return /* glsl */ `
 #define SL_NO_SHADOW ${NO_SHADOW_SLOT}
 float slShadows[${NO_SHADOW_SLOT + 1}];
@@ -43,7 +52,7 @@ float slShadowOf(int slot) {
   return slShadows[slot];
 }
 #ifdef SL_SHADOWS
-${threeShadowFunctions()}
+${threeShadowFunctions(stage)}
 #if defined( SL_SHADOWMAP_PCF )
 uniform sampler2DShadow slShadowMap[${SHADOW_SLOTS_2D}];
 uniform samplerCubeShadow slPointShadowMap[${SHADOW_SLOTS_POINT}];
@@ -60,7 +69,6 @@ uniform mat4 slShadowMatrix[${NO_SHADOW_SLOT}];
 uniform vec4 slShadowParams[${NO_SHADOW_SLOT}];
 // xy map size; zw the shadow camera's near and far (point lights)
 uniform vec4 slShadowMapSize[${NO_SHADOW_SLOT}];
-varying vec3 vSlShadowNormal;
 
 float slShadowFactor2D(SL_SHADOW_2D map, int i, vec3 worldPosition, vec3 worldNormal) {
   vec4 p = slShadowParams[i];
@@ -80,21 +88,13 @@ float slShadowFactorPoint(SL_SHADOW_CUBE map, int i, vec3 worldPosition, vec3 wo
 }
 #endif
 
-void slComputeShadows(vec3 worldPosition) {
+void slComputeShadows(vec3 worldPosition, vec3 worldNormal) {
   for (int i = 0; i <= SL_NO_SHADOW; i++) slShadows[i] = 1.0;
 #ifdef SL_SHADOWS
   if (!receiveShadow) return;
-  vec3 worldNormal = vSlShadowNormal;
 ${range(SHADOW_SLOTS_2D).map(slot2D).join('')}
 ${range(SHADOW_SLOTS_POINT).map(slotPoint).join('')}
 #endif
 }
 `;
 }
-
-/** Outside the fragment stage (Gouraud lighting) shadows are not evaluated: every factor is 1. */
-export const NO_SHADOWS_PARS = /* glsl */ `
-float slShadowOf(int slot) {
-  return 1.0;
-}
-`;

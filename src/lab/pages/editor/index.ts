@@ -7,7 +7,7 @@ import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { createViewport } from '../../core/viewport';
 import { createOrbitCamera } from '../../core/orbitCamera';
-import { offsetOf, relabelLines, watchShaderErrors } from './shaderErrors';
+import { relabelLines, watchShaderErrors, withLineNumbers } from './shaderErrors';
 import { applyPatch, makePatch } from './sourcePatch';
 
 const MATERIALS: Record<string, () => ShaderMaterial> = {
@@ -112,10 +112,11 @@ function mount(ctx: PageContext): () => void {
     state.save();
   };
 
-  const stopWatching = watchShaderErrors(view.renderer, (message, compiled) => {
-    if (pending === null) return;
+  const stopWatching = watchShaderErrors(view.renderer, (message) => {
+    // The library's own shader failing is a bug of ours: say so rather than show a black view.
+    if (pending === null) return ctx.report([`The library's shader did not compile: ${message.split('\n')[0]}`]);
     // three prepends its own lines: number the errors by the lines of the text being edited.
-    log.textContent = `Did not compile — still showing the last good shader.\n${relabelLines(message, offsetOf(compiled, pending))}`;
+    log.textContent = `Did not compile — still showing the last good shader.\n${relabelLines(message)}`;
     log.classList.add('has-error');
     ctx.report([`Shader did not compile: ${message.split('\n')[0]}`]);
     material[stageKey()] = lastGood;
@@ -125,7 +126,7 @@ function mount(ctx: PageContext): () => void {
 
   const compile = () => {
     pending = code.value;
-    material[stageKey()] = pending;
+    material[stageKey()] = withLineNumbers(pending);
     material.needsUpdate = true;
     log.textContent = 'Compiling…';
     log.classList.remove('has-error');

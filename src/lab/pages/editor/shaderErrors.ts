@@ -24,14 +24,25 @@ export function watchShaderErrors(renderer: WebGLRenderer, onError: (message: st
   };
 }
 
-/** "ERROR: 0:412: …" counts lines of the whole shader three sends; `offset` is where the user's text starts in it. */
-export function relabelLines(log: string, offset: number): string {
-  return log.replace(/ERROR: 0:(\d+):/g, (_, n) => `line ${Number(n) - offset}:`);
+/** "ERROR: 0:412: …" as "line 412: …": with withLineNumbers, the driver counts the user's own lines. */
+export function relabelLines(log: string): string {
+  return log.replace(/ERROR: 0:(\d+):/g, (_, n) => `line ${n}:`);
 }
 
-/** 0-based line of the compiled source where the edited text begins (its first non-empty line). */
-export function offsetOf(compiled: string, edited: string): number {
-  const first = edited.split('\n').find((l) => l.trim() !== '') ?? '';
-  const i = compiled.split('\n').indexOf(first);
-  return i < 0 ? 0 : i - edited.split('\n').indexOf(first);
+/**
+ * The edited text with `#line` directives, so that the driver's line numbers are the
+ * user's own: three expands every `#include` (and unrolls loops) before compiling, which
+ * shifts every line after it. After each preprocessor line, `#line` says which line comes
+ * next (GLSL ES 3.00: the line after the directive has that number). Not after
+ * `unroll_loop_start`, which three's unroller must see followed by its `for`, nor after a
+ * line continued with a backslash.
+ */
+export function withLineNumbers(text: string): string {
+  const lines = text.split('\n');
+  const numbered = lines.map((line, i) => {
+    const t = line.trim();
+    if (!t.startsWith('#') || t.includes('unroll_loop_start') || t.endsWith('\\')) return line;
+    return `${line}\n#line ${i + 2}`;
+  });
+  return `#line 1\n${numbered.join('\n')}`;
 }
