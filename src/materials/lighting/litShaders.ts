@@ -208,6 +208,7 @@ ${SPACE}
 uniform vec3 slAmbient;
 // The surface part of the colour (map, vertex colour, pattern …) without c_d: an own c_a multiplies it.
 vec3 slAmbientSurface = vec3( 1.0 );
+#include <envmap_physical_pars_fragment>
 struct BlinnPhongMaterial {
   vec3 diffuseColor;
   vec3 specularColor;
