@@ -1,7 +1,6 @@
 import { Color } from 'three';
 import { PATTERN_SCHEMA } from '../params/pattern';
 import type { ParamValue } from '../params/schema';
-import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
 import { SURFACE_COLOR_MAP } from './lighting/litShaders';
 import type { OptionsOf, ValuesOf } from '../params/types';
@@ -21,7 +20,7 @@ const UNIFORMS: Record<string, string> = { frequency: 'slFrequency', width: 'slW
  * `lit: true` the filtered pattern is the diffuse colour of the classic lighting model
  * (the same GLSL as PhongModelMaterial, through LitMaterial).
  */
-// The options as properties (installSchemaProperties), typed from the schema.
+// The options as properties (installed by SchemaMaterial on first construction), typed from the schema.
 export interface PatternMaterial extends ValuesOf<typeof PATTERN_SCHEMA> {}
 
 export class PatternMaterial extends LitMaterial {
@@ -69,4 +68,3 @@ export class PatternMaterial extends LitMaterial {
   }
 }
 
-installSchemaProperties(PatternMaterial, PATTERN_SCHEMA);

@@ -3,7 +3,6 @@ import { FIXED_LIGHT_SCHEMA, PHONG_MODEL_SCHEMA } from '../params/lighting';
 import type { ParamValue } from '../params/schema';
 import { MATERIAL_PARAMETERS, PHONG_PARAMETERS } from '../params/threeParameters';
 import type { ColorInput, OptionsOf, ValuesOf } from '../params/types';
-import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
 import { environmentPMREM } from './lighting/sceneEnvironment';
 import type { JSONMeta } from './optionsJSON';
@@ -27,7 +26,7 @@ const _m4 = new Matrix4();
  * transparent, fog …); with `brdf: 'three'` the same parameters draw what
  * MeshPhongMaterial draws.
  */
-// The options as properties (installSchemaProperties), typed from the schema; three's as MeshPhongMaterial has them.
+// The options as properties (installed by SchemaMaterial on first construction), typed from the schema; three's as MeshPhongMaterial has them.
 export interface PhongModelMaterial extends ValuesOf<typeof PHONG_MODEL_SCHEMA>, Pick<MeshPhongMaterial, keyof typeof PHONG_PARAMETERS> {}
 
 export class PhongModelMaterial extends LitMaterial {
@@ -92,4 +91,3 @@ export class PhongModelMaterial extends LitMaterial {
   }
 }
 
-installSchemaProperties(PhongModelMaterial, PHONG_MODEL_SCHEMA);

@@ -32,6 +32,8 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   declare readonly threeParameters: ThreeTable;
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters: ThreeTable = {}) {
+    // Before super(): three's Material constructor assigns some options (vertexColors …), which the accessors must catch.
+    installSchemaProperties(new.target, schema);
     super();
     Object.defineProperty(this, 'owner', { value: owner });
     Object.defineProperty(this, 'schema', { value: schema });
@@ -146,12 +148,18 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   }
 }
 
+const installed = new WeakSet<object>();
+
 /**
- * Turns every schema option into an accessor on the class prototype.
+ * Turns every schema option into an accessor on the class prototype, once per class, on
+ * its first construction (not at module load: the package has no top-level side effects,
+ * so a bundler drops the materials an app does not use).
  * Three's Material constructor assigns a few properties (vertexColors, …) before
  * the schema state exists; those assignments are ignored, the defaults follow.
  */
-export function installSchemaProperties(cls: { prototype: object }, schema: Schema): void {
+function installSchemaProperties(cls: { prototype: object }, schema: Schema): void {
+  if (installed.has(cls)) return;
+  installed.add(cls);
   for (const name of Object.keys(schema)) {
     Object.defineProperty(cls.prototype, name, {
       configurable: true,

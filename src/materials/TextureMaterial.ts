@@ -1,7 +1,6 @@
 import { Matrix3, type Texture } from 'three';
 import { TEXTURE_SCHEMA } from '../params/texture';
 import type { ParamValue } from '../params/schema';
-import { installSchemaProperties } from './SchemaMaterial';
 import { LitMaterial } from './lighting/LitMaterial';
 import type { OptionsOf, ValuesOf } from '../params/types';
 import { SampledMap } from './texture/SampledMap';
@@ -40,7 +39,7 @@ const IDENTITY = new Matrix3();
  * The map's offset/repeat/rotation apply (texture.matrix, updated before each draw
  * when matrixAutoUpdate is on, as three's own materials do).
  */
-// The options as properties (installSchemaProperties), typed from the schema.
+// The options as properties (installed by SchemaMaterial on first construction), typed from the schema.
 export interface TextureMaterial extends ValuesOf<typeof TEXTURE_SCHEMA> {}
 
 export class TextureMaterial extends LitMaterial {
@@ -135,4 +134,3 @@ export class TextureMaterial extends LitMaterial {
   }
 }
 
-installSchemaProperties(TextureMaterial, TEXTURE_SCHEMA);

@@ -39,6 +39,7 @@ export abstract class LitMaterial extends SchemaMaterial {
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
     super(owner, schema, options, threeParameters);
+    Object.defineProperty(this, 'isLitMaterial', { value: true });
   }
 
   /** The subclass's surface colour code and its uniforms. */
@@ -133,5 +134,3 @@ export abstract class LitMaterial extends SchemaMaterial {
     for (const d of SHADOW_DEFINES) this.setDefine(d, shadows && d === type);
   }
 }
-
-Object.defineProperty(LitMaterial.prototype, 'isLitMaterial', { value: true });

@@ -1,7 +1,7 @@
 import { Color, Matrix4, Vector2, Vector4, type BufferGeometry, type Camera, type Object3D, type WebGLRenderer } from 'three';
 import { GROUND_TRUTH_SCHEMA } from '../../params/pattern';
 import type { ParamValue } from '../../params/schema';
-import { installSchemaProperties, SchemaMaterial } from '../SchemaMaterial';
+import { SchemaMaterial } from '../SchemaMaterial';
 import { PATTERNS, patternDefine } from './patternChunk';
 import { GROUND_TRUTH_GLSL, PATTERN_GLSL } from './patternGlsl';
 
@@ -136,4 +136,3 @@ export class PatternGroundTruthMaterial extends SchemaMaterial {
   }
 }
 
-installSchemaProperties(PatternGroundTruthMaterial, GROUND_TRUTH_SCHEMA);
