@@ -4,9 +4,11 @@ import { compare, diffImages } from './lighting/compare';
 import { fragmentReference, vertexReference } from './lighting/reference';
 import type { LightingSceneSpec, LightSpec, V3 } from '../shared/lightingScene';
 
-// GPU pixels against the TypeScript twins: within 2/255 per channel on ≥ 99% of the probe's interior.
+// GPU pixels against the TypeScript twins: within 2/255 per channel on ≥ 99% of the probe's
+// interior, and no pixel past 3/255 (measured worst: 2/255).
 const TOLERANCE = 2;
 const FRACTION = 0.99;
+const WORST = 3;
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -34,6 +36,7 @@ async function expectMatchesReference(spec: LightingSceneSpec, reference = fragm
   expect(c.compared, 'enough interior pixels to judge').toBeGreaterThan(15000);
   expect(c.range, 'the reference image is not flat').toBeGreaterThan(30);
   expect(c.withinFraction, `within ${TOLERANCE}/255 (worst ${c.worst}/255)`).toBeGreaterThanOrEqual(FRACTION);
+  expect(c.worst, `the worst pixel within ${WORST}/255`).toBeLessThanOrEqual(WORST);
   return { pixels, comparison: c };
 }
 

@@ -95,9 +95,7 @@ const VERTEX_LIGHTING = /* glsl */ `
   vec3 slP = mvPosition.xyz;
   vec3 slN = normalize(transformedNormal);
 #endif
-#ifdef SL_SHADOWS
-  slComputeShadows(slWorldPosition.xyz, vSlShadowNormal);
-#endif
+  slComputeShadows(slWorldPosition.xyz, vSlShadowNormal); // every factor 1 without SL_SHADOWS
   LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
   vSlAmbient = slSums.ambient;
   vSlDiffuse = slSums.diffuse;
