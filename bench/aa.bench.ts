@@ -4,6 +4,7 @@
 // every pixel's exact footprint (linear RGB; 32×32 jittered). Writes bench/results/aa.md, aa-error-vs-zoom.png
 // and aa-heatmap-<pattern>.png.
 import type { BenchContext } from './lib/context';
+import { writeBenchResults } from './lib/provenance';
 import type { ModeSums } from './page/scenes/aaMeasure';
 
 const PATTERNS = ['stripes', 'checker', 'grid', 'dots', 'rings'] as const;
@@ -76,8 +77,9 @@ export default async function aa(ctx: BenchContext): Promise<void> {
   const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
   const timing: Record<string, Record<string, number>> = {};
   const ratio: Record<string, { frame: number; above: number }> = {};
+  const timingRounds: Record<string, Record<string, number>[]> = {};
   for (const pattern of PATTERNS) {
-    const rounds: Record<string, number>[] = [];
+    const rounds: Record<string, number>[] = (timingRounds[pattern] = []);
     for (let round = 0; round < ROUNDS; round++) {
       const t: Record<string, number> = {};
       for (const m of MODES) {
@@ -124,8 +126,11 @@ export default async function aa(ctx: BenchContext): Promise<void> {
     }
     lines.push(`| ${pattern} | *ground truth* | | | ${fmt(tf)} | 1.00 | |`);
   }
-  lines.push('', '## Targets', '', '| pattern | minified: box ≤ ¼ fwidth | minified: box ≤ 1.5 × ss 4×4 | cost: box / ss 4×4, whole frame ≤ ¼ | cost: box / ss 4×4 above none ≤ ¼ | magnified: fwidth ≤ ½ none |', '|---|---|---|---|---|---|');
-  let allMet = true;
+  const TARGETS = ['minified: box ≤ ¼ fwidth', 'minified: box ≤ 1.5 × ss 4×4', 'cost: box / ss 4×4, whole frame ≤ ¼', 'cost: box / ss 4×4 above none ≤ ¼', 'magnified: fwidth ≤ ½ none'];
+  lines.push('', '## Targets', '', `| pattern | ${TARGETS.join(' | ')} |`, `|---|${TARGETS.map(() => '---').join('|')}|`);
+  // Which patterns meet each target: the summary claims only those.
+  const metBy = TARGETS.map(() => [] as string[]);
+  const checksOf: Record<string, { target: string; value: number; limit: number; met: boolean }[]> = {};
   for (const pattern of PATTERNS) {
     const R = (label: string, region: 'magnified' | 'minified') => rmse(results[pattern][label][region]);
     const t = timing[pattern];
@@ -139,22 +144,59 @@ export default async function aa(ctx: BenchContext): Promise<void> {
       [R('fwidth', 'magnified'), 0.5 * R('none', 'magnified')],
     ];
     const cells = checks.map(([v, lim]) => `${v <= lim ? '✅' : '❌'} ${fmt(v, 4)} ≤ ${fmt(lim, 4)}`);
-    if (checks.some(([v, lim], i) => v > lim && i !== 2)) allMet = false;
+    checks.forEach(([v, lim], i) => v <= lim && metBy[i].push(pattern));
+    checksOf[pattern] = checks.map(([value, limit], i) => ({ target: TARGETS[i], value, limit, met: value <= limit }));
     lines.push(`| ${pattern} | ${cells.join(' | ')} |`);
   }
+  const all = TARGETS.filter((_, i) => metBy[i].length === PATTERNS.length);
+  const some = TARGETS.map((t, i) => [t, metBy[i]] as const).filter(([, m]) => m.length > 0 && m.length < PATTERNS.length);
+  const none = TARGETS.filter((_, i) => metBy[i].length === 0);
+  const summary = [
+    all.length === TARGETS.length ? 'All targets are met for every pattern.' : all.length ? `Met for every pattern: ${all.map((t) => `✅ ${t}`).join('; ')}.` : '',
+    some.length ? `Met for some patterns only: ${some.map(([t, m]) => `${t} (${m.join(', ')}; ❌ for ${PATTERNS.filter((p) => !m.includes(p)).join(', ')})`).join('; ')}.` : '',
+    none.length ? `Not met for any pattern: ${none.map((t) => `❌ ${t}`).join('; ')}.` : '',
+  ].filter(Boolean).join(' ');
   lines.push(
     '',
-    allMet ? 'All error targets and the cost-above-none target are met.' : 'Some targets are NOT met (❌ above).',
+    summary,
     '',
     "Cost on SwiftShader: drawing the plane with the unfiltered pattern ('none') already costs about a quarter of 4×4 supersampling " +
-      "(rasterising, interpolating, colour conversion and writing 1024² pixels on the CPU), so the whole-frame ratio cannot reach ¼ for any mode; " +
+      `(rasterising, interpolating, colour conversion and writing 1024² pixels on the CPU), so the whole-frame ratio ${metBy[2].length ? 'is at best near ¼' : 'reaches ¼ for no pattern'}; ` +
       "the shading cost above 'none' is the figure that compares the filters (DESIGN.md: cost against the unfiltered pattern).",
   );
   lines.push('', '![error against zoom](aa-error-vs-zoom.png)', '');
   for (const pattern of PATTERNS) lines.push(`![${pattern} error heatmaps](aa-heatmap-${pattern}.png)`);
   const md = lines.join('\n') + '\n';
-  ctx.writeResult('aa.md', md);
-  console.log(md);
+  // The markdown ends with the provenance block; aa.json has the figures behind every table and plot.
+  const figures = Object.fromEntries(
+    PATTERNS.map((pattern) => [
+      pattern,
+      {
+        groundTruthFlicker: mean(truthAcc[pattern].flicker),
+        modes: Object.fromEntries(
+          MODES.map((m) => {
+            const a = results[pattern][m.label];
+            return [m.label, {
+              rmseMagnified: rmse(a.magnified), rmseMinified: rmse(a.minified), flicker: mean(a.flicker),
+              msPerFrame: timing[pattern][m.label],
+              rmseByZoomBin: a.bins.map((b) => (b[1] > 0 ? Math.sqrt(b[0] / b[1]) : null)), pixelsByZoomBin: a.bins.map((b) => b[1]),
+            }];
+          }),
+        ),
+        costRatio: ratio[pattern],
+        msPerFrameRounds: timingRounds[pattern],
+        checks: checksOf[pattern],
+      },
+    ]),
+  );
+  console.log(
+    await writeBenchResults(ctx, 'aa', md, {
+      config: { patterns: PATTERNS, modes: MODES, width: WIDTH, height: HEIGHT, view: VIEW, levels: LEVELS, bins: BINS, range: RANGE, shifts: SHIFTS, material: MATERIAL, truthSamples: TRUTH_SAMPLES, baseFrequency, timing: { size: 1024, rounds: ROUNDS, framesPerMode: 9 } },
+      unit: { rmse: 'linear RGB 0..1', msPerFrame: 'median ms/frame, 1024×1024' },
+      figures,
+      summary,
+    }),
+  );
 
   const x = Array.from({ length: BINS.count }, (_, i) => BINS.start + (i + 0.5) * BINS.step);
   const plot = await page.call<string>('aaPlot', {

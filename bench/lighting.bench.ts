@@ -1,6 +1,7 @@
 // npm run bench -- lighting: PhongModelMaterial (per fragment and per vertex) against
 // three's MeshPhongMaterial, same scene, same run, interleaved rounds so drift hits all alike.
 import type { BenchContext } from './lib/context';
+import { writeBenchResults } from './lib/provenance';
 import { markdownTable, median } from './lib/stats';
 
 const MATERIALS = ['fragment', 'fragment, unrolled', 'vertex', 'MeshPhongMaterial'] as const;
@@ -65,6 +66,15 @@ export default async function lighting(ctx: BenchContext): Promise<void> {
   });
   const cutTable = markdownTable(['1 point light', 'fragment (loop)', 'fragment, unrolled (no loop)'], cutRows);
   const md = `# Lighting cost\n\nA sphere filling most of a ${SIZE}×${SIZE} viewport (64×32 segments), point lights only; median ms/frame over ${ROUNDS} interleaved rounds of ${FRAMES} frames, each frame ending in a 1-pixel readPixels. Headless Chromium, WebGL2 on SwiftShader (CPU), so absolute times are a CPU's; the ratios are the figures. 'fragment' is the default (the light count a uniform: no program is ever rebuilt); 'fragment, unrolled' is \`lightLoop: 'unrolled'\` (the count compiled in, as three does).\n\n${table}\n\n## What the one-light gap is made of\n\nOne light, our shader with terms cut out (the images are then wrong, the costs are true), against MeshPhongMaterial's ${threeOne.toFixed(1)} ms in the same run. A CPU renderer runs every branch, so one program that serves every light kind without recompiling pays for the hemisphere term and the spot cone even where there are none; the two columns differ by what the loop costs.\n\n${cutTable}\n\nRun: \`npm run bench -- lighting\` (${new Date().toISOString().slice(0, 10)}).\n`;
-  console.log(md);
-  ctx.writeResult('lighting.md', md);
+  // The markdown ends with the provenance block; lighting.json has every frame time behind the medians.
+  console.log(
+    await writeBenchResults(ctx, 'lighting', md, {
+      config: { materials: MATERIALS, lightCounts: LIGHT_COUNTS, rounds: ROUNDS, framesPerConfiguration: FRAMES, size: SIZE, cuts },
+      unit: 'ms/frame (render + 1-pixel readPixels)',
+      samples: Object.fromEntries(times),
+      cutSamples: Object.fromEntries(cutTimes),
+      medians: Object.fromEntries([...times].map(([k, v]) => [k, median(v)])),
+      cutMedians: Object.fromEntries([...cutTimes].map(([k, v]) => [k, median(v)])),
+    }),
+  );
 }

@@ -2,6 +2,7 @@
 // three's MeshBasicMaterial on the same map), and under minification the error of each
 // filter against a supersampled ground truth, plus the baked procedural against 'box'.
 import type { BenchContext } from './lib/context';
+import { writeBenchResults } from './lib/provenance';
 import { markdownTable, median } from './lib/stats';
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 5);
@@ -100,6 +101,17 @@ ${findings.map((f) => `- ${f}`).join('\n')}
 
 Run: \`npm run bench -- textures\` (${date}). Other processes on the machine disturb the timings; the error tables are deterministic.
 `;
-  console.log(md);
-  ctx.writeResult('textures.md', md);
+  // The markdown ends with the provenance block; textures.json has every frame time and error behind the tables.
+  console.log(
+    await writeBenchResults(ctx, 'textures', md, {
+      config: { rounds: ROUNDS, framesPerMode: FRAMES, size: SIZE, errorSize: ERR_SIZE, samples: SAMPLES, costModes: COST_MODES, errorModes: ERROR_MODES, pattern: PATTERN, bakedModes: BAKED_MODES },
+      maxAnisotropy: maxAniso,
+      unit: { times: 'ms/frame (render + 1-pixel readPixels)', errors: 'RMSE, linear RGB' },
+      samples: Object.fromEntries(times),
+      medians: Object.fromEntries([...times].map(([k, v]) => [k, median(v)])),
+      errors,
+      bakedErrors: baked,
+      findings,
+    }),
+  );
 }

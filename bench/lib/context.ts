@@ -2,6 +2,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { REPO_ROOT, startBrowserServer, startViteServer } from '../../test/browser/harness/server';
+import { chromiumVersion, gitState, provenanceOf, webglInfo, type Provenance, type WebGLInfo } from './provenance';
 
 export interface BenchContext {
   /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport. */
@@ -9,6 +10,8 @@ export interface BenchContext {
   /** Writes bench/results/<file> (markdown, PNG …) and returns its path. */
   writeResult(file: string, content: string | Uint8Array): string;
   resultsDir: string;
+  /** Commit, tree state, date, browser, WebGL renderer, Node, CPUs (lib/provenance.ts); date = now. */
+  provenance(): Promise<Provenance>;
   close(): Promise<void>;
 }
 export interface BenchPage {
@@ -18,13 +21,25 @@ export interface BenchPage {
 }
 
 export async function openBenchContext(): Promise<BenchContext> {
+  // The tree as it is before any result of this run is written.
+  const runStarted = new Date().toISOString();
+  const git = gitState();
   const { server, url } = await startViteServer();
   const browserServer = await startBrowserServer();
   const browser: Browser = await chromium.connect(browserServer.wsEndpoint());
   const resultsDir = join(REPO_ROOT, 'bench', 'results');
   mkdirSync(resultsDir, { recursive: true });
-  return {
+  // The WebGL renderer strings, read from the first bench page opened.
+  let webgl: Promise<WebGLInfo | null> | null = null;
+  const context: BenchContext = {
     resultsDir,
+    async provenance() {
+      if (!webgl) {
+        const p = await context.openPage(64, 64);
+        await p.close();
+      }
+      return { ...provenanceOf(git, runStarted, chromiumVersion(browser), await webgl), date: new Date().toISOString() };
+    },
     async openPage(width = 1024, height = 1024) {
       const page = await browser.newPage({ viewport: { width, height } });
       const errors: string[] = [];
@@ -33,6 +48,8 @@ export async function openBenchContext(): Promise<BenchContext> {
       await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: 60_000 }).catch(() => {
         throw new Error(`bench page did not start: ${errors.join('; ')}`);
       });
+      webgl ??= webglInfo(page).catch(() => null);
+      await webgl;
       return {
         page,
         call: <T>(name: string, args?: unknown) =>
@@ -51,4 +68,5 @@ export async function openBenchContext(): Promise<BenchContext> {
       await server.close();
     },
   };
+  return context;
 }
