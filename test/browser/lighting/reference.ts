@@ -136,46 +136,50 @@ function eyeAt(camera: ReturnType<typeof makeCamera>, p: Vec3): Vec3 {
 export function fragmentReference(spec: LightingSceneSpec): Reference {
   const { surface, options } = materialOf(spec);
   const lights = worldLights(spec);
+  return surfaceReference(spec, (p, n, e) => {
+    let tint: Vec3 = [1, 1, 1];
+    if (spec.vertexColors) tint = mul(tint, add([0.5, 0.5, 0.5], scale(p, 0.5)));
+    if (spec.texture && spec.geometry.kind === 'sphere') tint = mul(tint, sampleTexture(...sphereUv(p)));
+    return phongColor(phongSceneLights(surface, lights, p, n, e, options), tint);
+  });
+}
+
+/**
+ * The analytic surface's pixels shaded by `shade(p, n, e)` (world space; linear RGB out):
+ * for a test that states its own formula.
+ */
+export function surfaceReference(spec: LightingSceneSpec, shade: (p: Vec3, n: Vec3, e: Vec3) => Vec3): Reference {
   const size = spec.size;
   const srgb8 = new Uint8Array(size * size * 3);
   const mask = new Uint8Array(size * size);
   const camera = makeCamera(spec);
   for (let py = 0; py < size; py++) {
     for (let px = 0; px < size; px++) {
-      const { origin, dir } = pixelRay(spec, camera, px, py);
-      let p: Vec3;
-      let n: Vec3;
-      let interior: boolean;
-      if (spec.geometry.kind === 'sphere') {
-        const b = dot(origin, dir);
-        const c = dot(origin, origin) - 1;
-        const disc = b * b - c;
-        // Closest approach of the ray to the centre, as a fraction of the radius.
-        const closest = Math.sqrt(Math.max(0, dot(origin, origin) - b * b));
-        if (disc <= 0) continue;
-        p = add(origin, scale(dir, -b - Math.sqrt(disc)));
-        n = p;
-        interior = closest < 0.96;
-      } else {
-        if (Math.abs(dir[2]) < 1e-9) continue;
-        const t = -origin[2] / dir[2];
-        p = add(origin, scale(dir, t));
-        n = [0, 0, 1];
-        interior = t > 0 && Math.abs(p[0]) < 0.96 && Math.abs(p[1]) < 0.96;
-      }
-      if (!interior) continue;
-      const e = eyeAt(camera, p);
-      const terms = phongSceneLights(surface, lights, p, n, e, options);
-      let tint: Vec3 = [1, 1, 1];
-      if (spec.vertexColors) tint = mul(tint, add([0.5, 0.5, 0.5], scale(p, 0.5)));
-      if (spec.texture && spec.geometry.kind === 'sphere') tint = mul(tint, sampleTexture(...sphereUv(p)));
-      const out = toSRGB8(phongColor(terms, tint));
+      const hit = surfaceAt(spec, pixelRay(spec, camera, px, py));
+      if (!hit) continue;
       const k = py * size + px;
-      srgb8.set(out, k * 3);
+      srgb8.set(toSRGB8(shade(hit.p, hit.n, eyeAt(camera, hit.p))), k * 3);
       mask[k] = 1;
     }
   }
   return { size, srgb8, mask };
+}
+
+// Where a pixel's ray meets the unit sphere or the unit plane, away from the silhouette.
+function surfaceAt(spec: LightingSceneSpec, { origin, dir }: { origin: Vec3; dir: Vec3 }): { p: Vec3; n: Vec3 } | null {
+  if (spec.geometry.kind === 'sphere') {
+    const b = dot(origin, dir);
+    const disc = b * b - (dot(origin, origin) - 1);
+    // Closest approach of the ray to the centre, as a fraction of the radius.
+    const closest = Math.sqrt(Math.max(0, dot(origin, origin) - b * b));
+    if (disc <= 0 || closest >= 0.96) return null;
+    const p = add(origin, scale(dir, -b - Math.sqrt(disc)));
+    return { p, n: p };
+  }
+  if (Math.abs(dir[2]) < 1e-9) return null;
+  const t = -origin[2] / dir[2];
+  const p = add(origin, scale(dir, t));
+  return t > 0 && Math.abs(p[0]) < 0.96 && Math.abs(p[1]) < 0.96 ? { p, n: [0, 0, 1] } : null;
 }
 
 /**
