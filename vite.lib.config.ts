@@ -1,12 +1,23 @@
 import { defineConfig } from 'vite';
 
-// The library: one ES module, three left as a bare import for the user's bundler.
+// The library: ES modules, three left as a bare import for the user's bundler. One output
+// module per source module (preserveModules), so that with "sideEffects": false in
+// package.json a user's bundler drops whole modules the app does not use (the other
+// materials, their GLSL). Two entries, as package.json "exports" has them: 'shading-lab'
+// (dist/index.js) and 'shading-lab/reference' (dist/reference/index.js, the TypeScript twins
+// of the GLSL). Types: tsconfig.build.json, then scripts/fixDeclarations.mjs.
 export default defineConfig({
   build: {
     outDir: 'dist',
     emptyOutDir: true,
-    lib: { entry: 'src/index.ts', formats: ['es'], fileName: () => 'index.js' },
-    rollupOptions: { external: (id) => id === 'three' || id.startsWith('three/') },
+    lib: {
+      entry: { index: 'src/index.ts', 'reference/index': 'src/reference/index.ts' },
+      formats: ['es'],
+    },
+    rollupOptions: {
+      external: (id) => id === 'three' || id.startsWith('three/'),
+      output: { preserveModules: true, preserveModulesRoot: 'src', entryFileNames: '[name].js' },
+    },
     sourcemap: true,
     minify: false,
   },

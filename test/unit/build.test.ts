@@ -1,5 +1,5 @@
-import { existsSync, readFileSync, rmSync } from 'node:fs';
-import { join } from 'node:path';
+import { existsSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { join, relative } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { build } from 'vite';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -10,19 +10,33 @@ const outDir = join(REPO_ROOT, 'node_modules', '.cache', 'shading-lab-build-test
 
 afterAll(() => rmSync(outDir, { recursive: true, force: true }));
 
+const jsFiles = (dir: string): string[] =>
+  readdirSync(dir, { withFileTypes: true }).flatMap((e) => (e.isDirectory() ? jsFiles(join(dir, e.name)) : e.name.endsWith('.js') ? [join(dir, e.name)] : []));
+
 describe('npm run build (library)', () => {
-  it('writes one ES module that imports three as a bare specifier and works', async () => {
+  it('writes ES modules, one per source module, that import three as a bare specifier and work', async () => {
     await build({ configFile: join(REPO_ROOT, 'vite.lib.config.ts'), root: REPO_ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
-    const file = join(outDir, 'index.js');
-    expect(existsSync(file)).toBe(true);
-    const code = readFileSync(file, 'utf8');
-    expect(code).toMatch(/^import \{[^}]+\} from "three";/m);
-    // three itself is not bundled in
-    expect(code).not.toMatch(/class WebGLRenderer/);
-    const lib = await import(pathToFileURL(file).href);
+    // the two entries of package.json "exports"
+    const pkg = JSON.parse(readFileSync(join(REPO_ROOT, 'package.json'), 'utf8'));
+    for (const entry of ['.', './reference']) {
+      const file = join(outDir, relative('dist', pkg.exports[entry].import));
+      expect(existsSync(file), `${entry} → ${file}`).toBe(true);
+    }
+    const files = jsFiles(outDir);
+    expect(files.length).toBeGreaterThan(20);
+    for (const file of files) {
+      const code = readFileSync(file, 'utf8');
+      // the only bare import is three; three itself is not bundled in
+      for (const [, spec] of code.matchAll(/^import[^'"]*from "([^"]+)";/gm)) expect(spec.startsWith('.') || spec === 'three', `${relative(outDir, file)}: ${spec}`).toBe(true);
+      expect(code).not.toMatch(/class WebGLRenderer/);
+    }
+    expect(readFileSync(join(outDir, 'materials', 'PhongModelMaterial.js'), 'utf8')).toMatch(/^import \{[^}]+\} from "three";/m);
+    const lib = await import(pathToFileURL(join(outDir, 'index.js')).href);
     const m = new lib.PhongModelMaterial({ shininess: 12 });
     expect(m.shininess).toBe(12);
     expect(m.fragmentShader).toContain('phongSceneLights');
     expect(() => new lib.PhongModelMaterial({ shininess: -1 })).toThrow(lib.OptionError);
+    const reference = await import(pathToFileURL(join(outDir, 'reference', 'index.js')).href);
+    expect(reference.lambert([0, 0, 1], [0, 0, 1])).toBe(1);
   });
 });
