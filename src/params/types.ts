@@ -1,4 +1,5 @@
 import type { Color, ColorRepresentation, Texture, Vector3 } from 'three';
+import type { DocumentedSchemas } from './optionDocs.generated';
 
 /**
  * TypeScript types derived from a schema (declared `as const satisfies Schema`), so that an
@@ -37,7 +38,24 @@ type ValueOf<S> = S extends { type: 'color'; nullable: true }
       ? ValuesOf<I>[]
       : InputOf<S>;
 
+/**
+ * The documented twin of a schema of src/params (optionDocs.generated.ts): the same entries,
+ * each property carrying its `doc` as TSDoc; S itself for any other schema. Mapping over the
+ * twin is what makes an editor show an option's doc on hover, since a mapped type keeps the
+ * comments of the properties it maps over. The types are the same either way.
+ */
+type Documented<S> = {
+  [N in keyof DocumentedSchemas]: [S] extends [DocumentedSchemas[N]['schema']] ? ([DocumentedSchemas[N]['schema']] extends [S] ? DocumentedSchemas[N]['docs'] : never) : never;
+}[keyof DocumentedSchemas];
+type DocumentedOrSelf<S> = [Documented<S>] extends [never] ? S : Documented<S>;
+
+type Options<D> = { -readonly [K in keyof D]?: InputOf<D[K]> };
+type Values<D> = { -readonly [K in keyof D]: ValueOf<D[K]> };
+
 /** What a constructor or setOptions takes: every option optional, in any accepted form. */
-export type OptionsOf<S> = { -readonly [K in keyof S]?: InputOf<S[K]> };
+export type OptionsOf<S> = Options<DocumentedOrSelf<S>>;
 /** What the properties hold once validated (colours as THREE.Color, vectors as THREE.Vector3). */
-export type ValuesOf<S> = { -readonly [K in keyof S]: ValueOf<S[K]> };
+export type ValuesOf<S> = Values<DocumentedOrSelf<S>>;
+/** OptionsOf and ValuesOf without the docs (test/package/optionDocs.test.ts: the types are the same). */
+export type UndocumentedOptionsOf<S> = Options<S>;
+export type UndocumentedValuesOf<S> = Values<S>;
