@@ -21,11 +21,14 @@ export { OptionError, type Schema, type ParamSpec, type ParamValue } from './par
 export type { OptionsOf, ValuesOf } from './params/types';
 
 // The GLSL, as strings: each function file by name (…_SOURCES) and the libraries a shader can include
-export { LIGHTING_GLSL, LIGHTING_SOURCES } from './materials/lighting/litShaders';
-export { PATTERN_GLSL, PATTERN_SOURCES, AA_GLSL, AA_SOURCES, GROUND_TRUTH_GLSL } from './materials/pattern/patternGlsl';
+export { LIGHTING_SOURCES, PATTERN_SOURCES, AA_SOURCES, TEXTURE_SOURCES } from './materials/glslSources';
+export { LIGHTING_GLSL } from './materials/lighting/litShaders';
+export { PATTERN_GLSL, AA_GLSL, GROUND_TRUTH_GLSL } from './materials/pattern/patternGlsl';
 /** `slPatternCoverage(uv, dx, dy)` for the pattern and mode selected by the SL_PATTERN_* and SL_AA_* defines. */
 export { PATTERN_COVERAGE_GLSL } from './materials/pattern/patternChunk';
-export { TEXTURE_GLSL, TEXTURE_SOURCES } from './materials/texture/textureShaders';
+export { TEXTURE_GLSL } from './materials/texture/textureShaders';
+/** The GLSL library as three.js shader chunks: `#include <sl_blinnSpecular>` in any ShaderMaterial, once registered. */
+export { registerShadingLabChunks, expandShadingLabChunks } from './materials/glslChunks';
 
 // Textures made in code: a pattern baked into mip levels, and test images
 export { bakePattern, type BakeSource } from './textures/bakePattern';

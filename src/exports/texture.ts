@@ -1,7 +1,8 @@
 // The image-texture part of the public API (issue 4).
 export { TextureMaterial, type TextureMaterialOptions, type MagFilterOption, type MinFilterOption, type WrapOption } from '../materials/TextureMaterial';
-/** GLSL sources: each function file by name, and the library a fragment shader can include. */
-export { TEXTURE_GLSL, TEXTURE_SOURCES } from '../materials/texture/textureShaders';
+/** GLSL sources: each function file by name (the chunks sl_<name>), and the library written out for a fragment shader. */
+export { TEXTURE_SOURCES } from '../materials/glslSources';
+export { TEXTURE_GLSL } from '../materials/texture/textureShaders';
 export { TEXTURE_SCHEMA, TEXTURE_SAMPLER_SCHEMA } from '../params/texture';
 export { createDataTexture, type DataTextureOptions } from '../textures/dataTexture';
 export { checkerboardImage, checkerboardTexture, type CheckerboardOptions } from '../textures/checkerboard';

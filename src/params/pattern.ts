@@ -1,11 +1,12 @@
 import { LIGHTING_SCHEMA } from './lighting';
 import type { Schema } from './schema';
+import { ANTIALIAS_MODES, PATTERN_NAMES } from '../reference/pattern/names';
 
 /** PatternMaterial's options: the pattern, its anti-aliasing, then the lighting model's (used when lit). */
 export const PATTERN_SCHEMA = {
   pattern: {
     type: 'enum',
-    values: ['stripes', 'checker', 'grid', 'dots', 'rings'],
+    values: PATTERN_NAMES,
     default: 'stripes',
     program: true,
     group: 'Pattern',
@@ -33,7 +34,7 @@ export const PATTERN_SCHEMA = {
   },
   antialias: {
     type: 'enum',
-    values: ['none', 'blur', 'fwidth', 'box', 'supersample'],
+    values: ANTIALIAS_MODES,
     default: 'box',
     program: true,
     group: 'Anti-aliasing',

@@ -21,12 +21,16 @@ const edit = async (from: string, to: string) => {
 describe('the Shader editor page', () => {
   it('shows the material’s GLSL with its functions listed', async () => {
     const text = await lab.page.locator('.editor-code textarea').inputValue();
-    expect(text).toContain('float blinnSpecular(');
+    expect(text).toContain('float slBlinnSpecular(');
+    // the library's chunks are written out, once each; three's own includes stay
+    expect(text).not.toMatch(/^[ \t]*#include <sl_/m);
+    expect(text.split('float slLambert(').length).toBe(2);
+    expect(text).toContain('#include <common>');
     const options = await lab.page.locator('.editor-toolbar select option').allTextContents();
-    expect(options).toEqual(expect.arrayContaining(['lambert', 'blinnSpecular', 'phongSceneLights']));
+    expect(options).toEqual(expect.arrayContaining(['slLambert', 'slBlinnSpecular', 'slPhongSceneLights']));
   });
 
-  it('an edit compiles and changes the picture: no highlight without blinnSpecular', async () => {
+  it('an edit compiles and changes the picture: no highlight without slBlinnSpecular', async () => {
     const before = await shot();
     await edit('return lit * pow(max(dot(n, h), 1e-8), p);', 'return 0.0;');
     const after = await shot();
@@ -61,7 +65,7 @@ describe('the Shader editor page', () => {
 
   it('a shader that does not compile is reported with its line, and the last good one keeps rendering', async () => {
     const good = await shot();
-    await edit('float lambert(vec3 n, vec3 l) {', 'float lambert(vec3 n, vec3 l) {\n  undefinedThing;');
+    await edit('float slLambert(vec3 n, vec3 l) {', 'float slLambert(vec3 n, vec3 l) {\n  undefinedThing;');
     await lab.page.waitForTimeout(600);
     const logText = (await lab.page.locator('.editor-log').textContent()) ?? '';
     expect(logText).toMatch(/Did not compile/);

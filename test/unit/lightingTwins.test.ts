@@ -1,14 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, lambertTwoSided, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation, inverseCutoff, spotScaleOffset, NO_SPOT } from '../../src/reference/lighting/index';
+import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation, inverseCutoff, spotScaleOffset, NO_SPOT } from '../../src/reference/lighting/index';
 import { normalize, smoothstep, type Vec3 } from '../../src/reference/vec3';
 
 const n: Vec3 = [0, 0, 1];
 
 describe('lighting twins', () => {
-  it('lambert clamps n·l at zero; the two-sided form is |n·l|', () => {
+  it('lambert clamps n·l at zero', () => {
     expect(lambert(n, normalize([0, 1, 1]))).toBeCloseTo(Math.SQRT1_2);
     expect(lambert(n, [0, 0, -1])).toBe(0);
-    expect(lambertTwoSided(n, [0, 0, -1])).toBe(1);
   });
 
   it('Phong (e·r)^p and Blinn (n·h)^p peak at the mirror direction and vanish behind the surface', () => {
@@ -119,5 +118,47 @@ describe('packed lights', () => {
     expect(writeLightTexels([...lights, ...lights], out, 6)).toBe(2);
     // a unit direction with w −1 and shadow slot 2; a position with w = decay and a = 1/distance, no shadow; both without a cone
     expect(Array.from(out)).toEqual([0, 1, 0, -1, 1, 2, 3, 0, 0, 0, 0, 1, 2, 0, 0, 0, 4, 5, 6, 2, 1, 1, 1, 0.125, 0, 0, 0, 1, 6, 0, 0, 0]);
+  });
+});
+
+describe('the twins of the probe, the BRDF factors and the light texture', () => {
+  it("probeIrradiance is three's SphericalHarmonics3.getIrradianceAt", async () => {
+    const { SphericalHarmonics3, Vector3 } = await import('three');
+    const { probeIrradiance } = await import('../../src/reference/lighting/index');
+    const sh = new SphericalHarmonics3();
+    sh.coefficients.forEach((c, i) => c.set(0.1 * i, 0.3 - 0.05 * i, Math.sin(i)));
+    const coefficients = sh.coefficients.map((c) => [c.x, c.y, c.z] as Vec3);
+    for (const nn of [[0, 1, 0], [1, 0, 0], [0.3, -0.8, 0.5], [0, 0, -1]] as Vec3[]) {
+      const n = normalize(nn);
+      const three = sh.getIrradianceAt(new Vector3(...n), new Vector3());
+      const ours = probeIrradiance(n, coefficients);
+      expect(ours[0]).toBeCloseTo(three.x, 12);
+      expect(ours[1]).toBeCloseTo(three.y, 12);
+      expect(ours[2]).toBeCloseTo(three.z, 12);
+    }
+  });
+
+  it("diffuseBrdf and specularBrdf: the lecture's c_d and Σ·c_s; three's c_d/π and Σ (c_s inside)", async () => {
+    const { diffuseBrdf, specularBrdf } = await import('../../src/reference/lighting/index');
+    expect(diffuseBrdf([0.5, 1, 0], 'classic')).toEqual([0.5, 1, 0]);
+    expect(diffuseBrdf([Math.PI, 0, 0], 'three')[0]).toBeCloseTo(1, 15);
+    expect(specularBrdf([0.5, 1, 2], [0.5, 0.5, 1], 'classic')).toEqual([0.25, 0.5, 2]);
+    expect(specularBrdf([0.5, 1, 2], [0.5, 0.5, 1], 'three')).toEqual([0.5, 1, 2]);
+  });
+
+  it('phongLightSlot reads a light from the texels writeLightTexels writes, times its shadow factor', async () => {
+    const { packLights, phongLightSlot, phongPackedLight, writeLightTexels } = await import('../../src/reference/lighting/index');
+    const { lights } = packLights({ ambient: [0, 0, 0], hemisphere: [], directional: [{ direction: [0, 1, 1], color: [1, 0.5, 0.2], shadowSlot: 1 }], point: [{ position: [1, 2, 3], color: [1, 1, 1], distance: 8, decay: 2 }], spot: [] });
+    const texels = new Float32Array(32);
+    writeLightTexels(lights, texels, 6);
+    const sums = { ambient: [0, 0, 0] as Vec3, diffuse: [0, 0, 0] as Vec3, specular: [0, 0, 0] as Vec3 };
+    const args = [[0.1, 0.2, 0.3], normalize([0.2, 0.4, 1]), normalize([0, 0, 1]), 20, { specularModel: 'blinn', twoSided: false }] as const;
+    for (let i = 0; i < 2; i++) {
+      const direct = phongPackedLight(sums, lights[i], ...args);
+      const slot = phongLightSlot(sums, texels, i, ...args);
+      for (let c = 0; c < 3; c++) expect(slot.diffuse[c]).toBeCloseTo(direct.diffuse[c], 6); // texels are float32
+    }
+    const half = phongLightSlot(sums, texels, 0, ...args, (slot) => (slot === 1 ? 0.5 : 1));
+    expect(half.diffuse[0]).toBeCloseTo(0.5 * phongPackedLight(sums, lights[0], ...args).diffuse[0], 6);
   });
 });

@@ -1,5 +1,5 @@
 // The texture twins on their own: wrap, nearest and bilinear sampling, the LOD formula,
-// level selection, the box mip chain, and the level palette shared with the GLSL.
+// level selection, the sampling twins, the box mip chain, and the level palette shared with the GLSL.
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
@@ -13,9 +13,13 @@ import {
   mipLevelFromGradients,
   nearestMipLevel,
   sampleBilinear,
+  sampleBias,
+  sampleGrad,
+  sampleLevel,
   sampleNearest,
   wrapTexel,
 } from '../../src/reference/texture/index';
+import { mix } from '../../src/reference/vec3';
 import { mipColorChain } from '../../src/textures/mipColors';
 
 const ramp = imageFromFunction(4, 1, (_u, _v, i) => [i / 3, 0, 0]);
@@ -104,18 +108,24 @@ describe('levelColor and the coloured mip chain', () => {
   });
 });
 
-describe('the GLSL library (src/glsl/texture)', () => {
-  it('one function per file, named after the file, with a header saying what it does', async () => {
-    const { readdirSync } = await import('node:fs');
-    const dir = new URL('../../src/glsl/texture/', import.meta.url);
-    const files = readdirSync(dir).filter((f) => f.endsWith('.glsl'));
-    expect(files.length).toBeGreaterThanOrEqual(7);
-    for (const f of files) {
-      const name = f.replace(/\.glsl$/, '');
-      const src = readFileSync(new URL(f, dir), 'utf8');
-      expect(src.startsWith(`// ${name} — `), f).toBe(true);
-      const functions = [...src.matchAll(/^(?:float|vec[234]|void|bool)\s+(\w+)\s*\(/gm)].map((m) => m[1]);
-      expect(functions, f).toEqual([name]);
-    }
+// One function per file, headers, guards, twins: test/unit/glslLibrary.test.ts, for every folder.
+describe('the sampling twins: textureLod, texture with a bias, textureGrad on a mip chain', () => {
+  // 8×8 chain: level k is flat levelColor(k), so the level read shows in the colour.
+  const chain = mipColorChain(8, 8);
+  const nearest = { magFilter: 'nearest', minFilter: 'nearestMipmapNearest', wrapS: 'clamp' } as const;
+  const at = (k: number) => [...levelColor(k), 1];
+  const close = (a: readonly number[], b: readonly number[]) => a.forEach((x, c) => expect(x).toBeCloseTo(b[c], 6)); // the chain holds float32
+  it('sampleLevel reads the level asked for; λ ≤ 0 is level 0; a …MipmapLinear filter blends two', () => {
+    for (const k of [0, 1, 2, 3]) close(sampleLevel(chain, nearest, [0.3, 0.6], k), at(k));
+    close(sampleLevel(chain, nearest, [0.3, 0.6], -2), at(0));
+    close(sampleLevel(chain, { ...nearest, minFilter: 'nearestMipmapLinear' }, [0.3, 0.6], 1.25), mix(levelColor(1), levelColor(2), 0.25).concat(1));
+    close(sampleLevel(chain, { ...nearest, minFilter: 'linear' }, [0.3, 0.6], 2), at(0)); // no mip-maps: level 0
+  });
+  it('sampleBias adds to the level of the derivatives; sampleGrad scales them (×2 = one level)', () => {
+    const d = 1 / 4; // two texels of the 8² base per pixel: λ = 1
+    close(sampleBias(chain, nearest, [0.3, 0.6], [d, 0], [0, d], 0), at(1));
+    close(sampleBias(chain, nearest, [0.3, 0.6], [d, 0], [0, d], 1), at(2));
+    close(sampleGrad(chain, nearest, [0.3, 0.6], [d, 0], [0, d], 2), at(2));
+    close(sampleGrad(chain, nearest, [0.3, 0.6], [d, 0], [0, d], 0.5), at(0));
   });
 });

@@ -1,5 +1,6 @@
 import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, type Material } from 'three';
 import { PhongModelMaterial } from '../../../src/materials/PhongModelMaterial';
+import { expandShadingLabChunks } from '../../../src/materials/glslChunks';
 import { renderer } from '../../../test/browser/page/gl';
 
 
@@ -12,14 +13,17 @@ export interface LightingBenchArgs {
   without?: (keyof typeof ABLATIONS)[];
 }
 
-// What each cut replaces in src/glsl/lighting/sceneLights.glsl. A missing text fails loudly.
+// What each cut replaces in the library (src/glsl/lighting/phongSceneLights.glsl and
+// phongPackedLight.glsl), in the shader with its chunks written out. A missing text fails loudly.
 const ABLATIONS = {
-  hemisphere: ['hemisphereAmbient(n, slAmbientLight, slHemisphereGradient)', 'slAmbientLight'],
-  spot: [' * spotAttenuation(dot(l, spot.xyz), 1.0, spot.w)', ''],
+  hemisphere: ['slHemisphereAmbient(n, slAmbientLight, slHemisphereGradient)', 'slAmbientLight'],
+  spot: [' * slSpotAttenuation(dot(l, spot.xyz), 1.0, spot.w)', ''],
 } as const;
 
 function ablate(material: PhongModelMaterial, without: (keyof typeof ABLATIONS)[]): void {
   material.onBeforeCompile = (shader) => {
+    // three resolves #include after this hook: write the library's chunks out to cut into them.
+    shader.fragmentShader = expandShadingLabChunks(shader.fragmentShader);
     for (const cut of without) {
       const [from, to] = ABLATIONS[cut];
       if (!shader.fragmentShader.includes(from)) throw new Error(`lighting bench: "${from}" is no longer in the shader; update ABLATIONS`);

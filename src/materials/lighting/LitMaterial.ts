@@ -2,6 +2,7 @@ import { Color, DoubleSide, VSMShadowMap, BasicShadowMap, type Camera, type Obje
 import type { ParamValue, Schema } from '../../params/schema';
 import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
+import { registerShadingLabChunks } from '../glslChunks';
 import { LightPack, lightPackFor, type FixedLight, type LightUniforms } from './lightPack';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
@@ -40,6 +41,7 @@ export abstract class LitMaterial extends SchemaMaterial {
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
     super(owner, schema, options, threeParameters);
     Object.defineProperty(this, 'isLitMaterial', { value: true });
+    registerShadingLabChunks(); // the shaders include the library's chunks (#include <sl_…>)
   }
 
   /** The subclass's surface colour code and its uniforms. */

@@ -1,19 +1,8 @@
-import lambert from '../../glsl/lighting/lambert.glsl?raw';
-import phongSpecular from '../../glsl/lighting/phongSpecular.glsl?raw';
-import blinnSpecular from '../../glsl/lighting/blinnSpecular.glsl?raw';
-import distanceAttenuation from '../../glsl/lighting/distanceAttenuation.glsl?raw';
-import spotAttenuation from '../../glsl/lighting/spotAttenuation.glsl?raw';
-import hemisphereAmbient from '../../glsl/lighting/hemisphereAmbient.glsl?raw';
-import lightProbe from '../../glsl/lighting/lightProbe.glsl?raw';
-import eyeVector from '../../glsl/lighting/eyeVector.glsl?raw';
-import phongModel from '../../glsl/lighting/phongModel.glsl?raw';
-import sceneLights from '../../glsl/lighting/sceneLights.glsl?raw';
+import { expandShadingLabChunks } from '../glslChunks';
 import { shadowPars } from './shadowShaders';
 
-/** Every lighting function file by name, in dependency order. */
-export const LIGHTING_SOURCES = { lambert, phongSpecular, blinnSpecular, distanceAttenuation, spotAttenuation, hemisphereAmbient, lightProbe, eyeVector, phongModel, sceneLights };
-
-// The lights' uniforms (see sceneLights.glsl), declared here: library files declare none.
+// The lights' uniforms (read by sl_phongSceneLights, sl_phongLightSlot, sl_probeIrradiance),
+// declared here: library files declare none.
 const LIGHT_UNIFORMS = /* glsl */ `
 uniform vec3 slAmbientLight;
 uniform mat3 slHemisphereGradient;
@@ -22,11 +11,40 @@ uniform highp sampler2D slLightData;
 uniform int slLightCount;
 `;
 
-/** The lighting function library as one string, with the uniforms and shadows (slShadowOf) it reads in that stage. */
-export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => `${LIGHT_UNIFORMS}\n${shadowPars(stage)}\n${Object.values(LIGHTING_SOURCES).join('\n')}`;
+// lightLoop 'unrolled': the light loop with the count written into the source
+// (SL_UNROLLED_LIGHT_COUNT, replaced by LitMaterial), which three unrolls; a count cannot live
+// in a library chunk, so sl_phongSceneLights calls this one with SL_UNROLLED_LIGHTS.
+const UNROLLED_LIGHTS = /* glsl */ `
+#ifdef SL_UNROLLED_LIGHTS
+void slPhongUnrolledLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 specularColor, float shininess) {
+  #pragma unroll_loop_start
+  for ( int i = 0; i < SL_UNROLLED_LIGHT_COUNT; i ++ ) {
+    slPhongLightSlot(sums, UNROLLED_LOOP_INDEX, p, n, e, specularColor, shininess);
+  }
+  #pragma unroll_loop_end
+}
+#endif
+`;
 
-/** The lighting function library as one string. */
-export const LIGHTING_GLSL = lightingGlsl('fragment');
+/**
+ * The lighting library for a stage: the uniforms and shadows (slShadowOf) it reads, then
+ * `#include <sl_phongSceneLights>` and the eye vectors; three's resolver brings the rest.
+ * Needs three's <common>, <bsdfs> and <lights_pars_begin> before it.
+ */
+export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => /* glsl */ `${LIGHT_UNIFORMS}
+${shadowPars(stage)}
+#include <sl_phongLightSlot>
+${UNROLLED_LIGHTS}
+#include <sl_phongSceneLights>
+#include <sl_diffuseBrdf>
+#include <sl_specularBrdf>
+#include <sl_eyeVectorView>
+#include <sl_eyeVectorWorld>
+`;
+
+/** The lighting library of a fragment shader written out as one string (for a shader without three's #include). */
+// A pure call with no arguments, so that a bundle without it drops the work (its arguments would be kept).
+export const LIGHTING_GLSL = /* @__PURE__ */ (() => expandShadingLabChunks(lightingGlsl('fragment')))();
 
 /**
  * A surface colour given by a function `vec4 slSurfaceColor()` (in `fragmentPars`): lit, it
@@ -63,9 +81,9 @@ export interface SurfaceChunks {
 const SPACE = /* glsl */ `
 vec3 slEyeVector(vec3 p) {
 #ifdef SL_WORLD_SPACE
-  return eyeVectorWorld(p, cameraPosition, viewMatrix, isOrthographic);
+  return slEyeVectorWorld(p, cameraPosition, viewMatrix, isOrthographic);
 #else
-  return eyeVectorView(p, isOrthographic);
+  return slEyeVectorView(p, isOrthographic);
 #endif
 }
 `;
@@ -96,7 +114,7 @@ const VERTEX_LIGHTING = /* glsl */ `
   vec3 slN = normalize(transformedNormal);
 #endif
   slComputeShadows(slWorldPosition.xyz, vSlShadowNormal); // every factor 1 without SL_SHADOWS
-  LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
+  SlLightSums slSums = slPhongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
   vSlAmbient = slSums.ambient;
   vSlDiffuse = slSums.diffuse;
   vSlSpecular = slSums.specular;
@@ -174,7 +192,7 @@ const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
   vec3 geometryViewDir = ( isOrthographic ) ? vec3( 0, 0, 1 ) : normalize( vViewPosition );
   vec3 geometryClearcoatNormal = vec3( 0.0 );
 #ifdef SL_VERTEX_SHADING
-  LightSums slSums = LightSums(vSlAmbient, vSlDiffuse, vSlSpecular);
+  SlLightSums slSums = SlLightSums(vSlAmbient, vSlDiffuse, vSlSpecular);
 #else
   slComputeShadows(vSlWorldPosition, vSlShadowNormal);
 #ifdef SL_WORLD_SPACE
@@ -184,7 +202,7 @@ const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
   vec3 slP = geometryPosition;
   vec3 slN = normal;
 #endif
-  LightSums slSums = phongSceneLights(slP, slN, slEyeVector(slP), material.specularColor, material.specularShininess);
+  SlLightSums slSums = slPhongSceneLights(slP, slN, slEyeVector(slP), material.specularColor, material.specularShininess);
 #endif
   reflectedLight.directDiffuse += slSums.diffuse * slDiffuseBrdf(material.diffuseColor);
   reflectedLight.directSpecular += slSpecularBrdf(slSums.specular, material.specularColor) * material.specularStrength;

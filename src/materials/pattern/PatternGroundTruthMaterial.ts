@@ -2,8 +2,8 @@ import { Color, Matrix4, Vector2, Vector4, type BufferGeometry, type Camera, typ
 import { GROUND_TRUTH_SCHEMA } from '../../params/pattern';
 import type { ParamValue } from '../../params/schema';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { PATTERNS, patternDefine } from './patternChunk';
-import { GROUND_TRUTH_GLSL, PATTERN_GLSL } from './patternGlsl';
+import { registerShadingLabChunks } from '../glslChunks';
+import { PATTERNS, patternDefine, patternSelection, POINT_VARIANT } from './patternChunk';
 
 const VERTEX = /* glsl */ `
 void main() {
@@ -11,9 +11,10 @@ void main() {
 }
 `;
 
+// Point samples only (SL_POINT, generated from the list of patterns), through the exact plane map.
 const FRAGMENT = /* glsl */ `
-${PATTERN_GLSL}
-${GROUND_TRUTH_GLSL}
+${/* @__PURE__ */ patternSelection([POINT_VARIANT])}
+#include <sl_planeUv>
 uniform vec3 slColor1;
 uniform vec3 slColor2;
 uniform float slFrequency;
@@ -23,18 +24,6 @@ uniform float slJitter;
 uniform mat4 slClipToObject;
 uniform vec4 slViewport;
 uniform vec2 slPlaneSize;
-
-#if defined(SL_PATTERN_CHECKER)
-#define SL_POINT(uv) checker(uv, slFrequency, slWidth)
-#elif defined(SL_PATTERN_GRID)
-#define SL_POINT(uv) grid(uv, slFrequency, slWidth)
-#elif defined(SL_PATTERN_DOTS)
-#define SL_POINT(uv) dots(uv, slFrequency, slWidth)
-#elif defined(SL_PATTERN_RINGS)
-#define SL_POINT(uv) rings(uv, slFrequency, slWidth)
-#else
-#define SL_POINT(uv) stripes(uv, slFrequency, slWidth)
-#endif
 
 // PCG3D (Jarzynski & Olano 2020): an integer hash with no visible structure, so jittered
 // samples average to noise, never to a pattern of their own (a float hash made moiré here).
@@ -58,7 +47,7 @@ void main() {
       vec2 cell = vec2(float(i), float(j));
       vec2 jit = mix(vec2(0.5), slHash(uvec3(uvec2(gl_FragCoord.xy), uint(i + 64 * j))), slJitter);
       vec2 frag = corner + (cell + jit) / n;
-      sum += SL_POINT(planeUv(frag, slViewport.zw, slClipToObject, slPlaneSize));
+      sum += SL_POINT(slPlaneUv(frag, slViewport.zw, slClipToObject, slPlaneSize));
     }
   }
   gl_FragColor = vec4(mix(slColor2, slColor1, sum / (n * n)), 1.0);
@@ -74,7 +63,7 @@ const _v = new Vector4();
  * The ground truth for a pattern on a THREE.PlaneGeometry: each pixel averages N×N
  * (≥ 16×16) point samples of the pattern over its exact footprint — the pixel square mapped
  * through the plane's projective map, the uv of each sample computed from its window position
- * by intersecting the ray with the plane (src/glsl/aa/planeUv.glsl), not from derivatives.
+ * by intersecting the ray with the plane (slPlaneUv, src/glsl/aa/planeUv.glsl), not from derivatives.
  * The average is of linear colours. Used by the aa benchmark and the lab's error overlay.
  */
 export class PatternGroundTruthMaterial extends SchemaMaterial {
@@ -88,6 +77,7 @@ export class PatternGroundTruthMaterial extends SchemaMaterial {
 
   constructor(options: Record<string, unknown> = {}) {
     super('PatternGroundTruthMaterial', GROUND_TRUTH_SCHEMA, options);
+    registerShadingLabChunks(); // its shader includes the library's chunks
   }
 
   protected initShader(): void {

@@ -1,23 +1,19 @@
-import sampleBias from '../../glsl/texture/sampleBias.glsl?raw';
-import sampleLevel from '../../glsl/texture/sampleLevel.glsl?raw';
-import sampleGrad from '../../glsl/texture/sampleGrad.glsl?raw';
-import mipLevelFromGradients from '../../glsl/texture/mipLevelFromGradients.glsl?raw';
-import mipLevel from '../../glsl/texture/mipLevel.glsl?raw';
-import levelColor from '../../glsl/texture/levelColor.glsl?raw';
-import displaceByHeight from '../../glsl/texture/displaceByHeight.glsl?raw';
+import { writtenOut } from '../glslChunks';
+import { TEXTURE_SOURCES } from '../glslSources';
 import { SURFACE_COLOR_MAP, type SurfaceChunks } from '../lighting/litShaders';
 
-/** Every texture GLSL function file by its function's name (src/glsl/texture), in dependency order. */
-export const TEXTURE_SOURCES = { sampleBias, sampleLevel, sampleGrad, mipLevelFromGradients, mipLevel, levelColor, displaceByHeight } as const;
-
-/** The texture function library, in dependency order (fragment shader: it uses derivatives). */
-export const TEXTURE_GLSL = Object.values(TEXTURE_SOURCES).join('\n');
+/** The texture function library written out as one string, for a fragment shader (it uses derivatives). */
+export const TEXTURE_GLSL = /* @__PURE__ */ (() => writtenOut(Object.keys(TEXTURE_SOURCES)))(); // pure, no arguments: dropped when unused
 
 // The surface colour: the map read with the chosen level control, or (SL_DISPLAY_LEVEL)
 // the heat map of the level that control asks for. Derivatives are of the transformed
 // uv, the coordinates the sampler really sees.
 const FRAGMENT = /* glsl */ `
-${TEXTURE_GLSL}
+#include <sl_sampleBias>
+#include <sl_sampleLevel>
+#include <sl_sampleGrad>
+#include <sl_mipLevelFromGradients>
+#include <sl_levelColor>
 #ifdef SL_MAP
 uniform sampler2D slMap;
 uniform mat3 slMapTransform;
@@ -34,17 +30,17 @@ vec4 slSurfaceColor() {
 #if defined(SL_LOD_LEVEL)
   float level = slLevel;
 #elif defined(SL_LOD_GRAD)
-  float level = mipLevelFromGradients(dFdx(uv) * slGradScale, dFdy(uv) * slGradScale, size);
+  float level = slMipLevelFromGradients(dFdx(uv) * slGradScale, dFdy(uv) * slGradScale, size);
 #else
-  float level = mipLevel(uv, size) + slBias;
+  float level = slMipLevelFromGradients(dFdx(uv), dFdy(uv), size) + slBias;
 #endif
-  return vec4(levelColor(clamp(level, 0.0, slMaxLevel)), 1.0);
+  return vec4(slLevelColor(clamp(level, 0.0, slMaxLevel)), 1.0);
 #elif defined(SL_LOD_LEVEL)
-  return sampleLevel(slMap, uv, slLevel);
+  return slSampleLevel(slMap, uv, slLevel);
 #elif defined(SL_LOD_GRAD)
-  return sampleGrad(slMap, uv, slGradScale);
+  return slSampleGrad(slMap, uv, slGradScale);
 #else
-  return sampleBias(slMap, uv, slBias);
+  return slSampleBias(slMap, uv, slBias);
 #endif
 #else
   return vec4(1.0);
@@ -59,8 +55,8 @@ const VERTEX_PARS = /* glsl */ `
 // The height map is ours (read at an explicit level), not three's displacementmap chunk.
 #undef USE_DISPLACEMENTMAP
 #ifdef SL_DISPLACEMENT
-${sampleLevel}
-${displaceByHeight}
+#include <sl_sampleLevel>
+#include <sl_displaceByHeight>
 uniform sampler2D slDisplacementMap;
 uniform mat3 slDisplacementTransform;
 uniform float slDisplacementScale;
@@ -71,8 +67,8 @@ uniform float slDisplacementLevel;
 const VERTEX_BEGIN = /* glsl */ `
 #ifdef SL_DISPLACEMENT
   vec2 heightUv = (slDisplacementTransform * vec3(uv, 1.0)).xy;
-  float height = sampleLevel(slDisplacementMap, heightUv, slDisplacementLevel).r;
-  transformed = displaceByHeight(transformed, objectNormal, height, slDisplacementScale);
+  float height = slSampleLevel(slDisplacementMap, heightUv, slDisplacementLevel).r;
+  transformed = slDisplaceByHeight(transformed, objectNormal, height, slDisplacementScale);
 #endif
 `;
 

@@ -1,7 +1,7 @@
 import { clamp, mixScalar, step } from '../vec3';
 import { sign, type Vec2 } from './vec2';
 
-/** Twins of src/glsl/aa/discBox.glsl: asin(z) on [0, 1] by Abramowitz & Stegun 4.4.46 (|error| <= 2e-8). */
+/** Twin of slAsinPositive (src/glsl/aa/asinPositive.glsl): asin(z) on [0, 1] by Abramowitz & Stegun 4.4.46 (|error| <= 2e-8). */
 export function asinPositive(z: number): number {
   const c = [1.570796305, -0.2145988016, 0.0889789874, -0.0501743046, 0.030891881, -0.0170881256, 0.0066700901, -0.0012624911];
   let p = 0;
@@ -9,12 +9,13 @@ export function asinPositive(z: number): number {
   return 1.5707963268 - Math.sqrt(Math.max(1 - z, 0)) * p;
 }
 
-/** Area of the part of a disc of radius r centred at 0 with 0 <= x <= X (X >= 0). */
+/** Twin of slDiscSegment (src/glsl/aa/discSegment.glsl): area of the part of a disc of radius r centred at 0 with 0 <= x <= X (X >= 0). */
 export function discSegment(X: number, r: number): number {
   X = Math.min(X, r);
   return 0.5 * (X * Math.sqrt(Math.max(r * r - X * X, 0)) + r * r * asinPositive(X / r));
 }
 
+/** Twin of slDiscQuadrant (src/glsl/aa/discQuadrant.glsl): signed area of disc ∩ [0,X]×[0,Y]. */
 export function discQuadrant(X: number, Y: number, sx: number, sy: number, r: number): number {
   const ax = Math.min(Math.abs(X), r);
   const ay = Math.min(Math.abs(Y), r);
@@ -22,7 +23,7 @@ export function discQuadrant(X: number, Y: number, sx: number, sy: number, r: nu
   return sign(X) * sign(Y) * mixScalar(sx + sy - 0.25 * Math.PI * r * r, ax * ay, inside);
 }
 
-/** Average of the disc lattice (radius r, centred in unit cells) over the box [p0, p1]. */
+/** Twin of slDiscBox (src/glsl/aa/discBox.glsl): average of the disc lattice (radius r, centred in unit cells) over the box [p0, p1]. */
 export function discBox(p0: Vec2, p1: Vec2, r: number): number {
   r = Math.max(r, 1e-6);
   const n0 = [Math.floor(p0[0]), Math.floor(p0[1])];

@@ -9,4 +9,4 @@ export * from './discBox';
 export * from './supersample';
 export * from './planeUv';
 export * from './colorError';
-export * from './pulseBoxRms';
+export * from './pulseBoxHalfWidth';

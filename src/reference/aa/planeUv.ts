@@ -1,7 +1,7 @@
 import type { Vec2 } from './vec2';
 
 /**
- * Twin of src/glsl/aa/planeUv.glsl: the uv a PlaneGeometry of size planeSize (in its object's
+ * Twin of slPlaneUv (src/glsl/aa/planeUv.glsl): the uv a PlaneGeometry of size planeSize (in its object's
  * z = 0 plane) shows at window position frag (pixels from the bottom-left, like gl_FragCoord).
  * clipToObject: inverse(projection · view · model), column-major (THREE.Matrix4.elements).
  */
@@ -24,7 +24,7 @@ export function planeUv(frag: Vec2, viewport: Vec2, clipToObject: ArrayLike<numb
   return [px / planeSize[0] + 0.5, py / planeSize[1] + 0.5];
 }
 
-/** The exact screen Jacobian of planeUv at a pixel (central differences of half a pixel): [d/dx, d/dy]. */
+/** For the tests (no GLSL twin): the exact screen Jacobian of planeUv at a pixel (central differences of half a pixel): [d/dx, d/dy]. */
 export function planeUvJacobian(frag: Vec2, viewport: Vec2, clipToObject: ArrayLike<number>, planeSize: Vec2): [Vec2, Vec2] {
   const at = (x: number, y: number) => planeUv([x, y], viewport, clipToObject, planeSize);
   const xp = at(frag[0] + 0.5, frag[1]), xm = at(frag[0] - 0.5, frag[1]);

@@ -3,7 +3,7 @@ import { pulseCentre } from './pulse';
 import { pulseIntegral2 } from './pulseIntegral';
 import { trapezoidCdf } from './trapezoidCdf';
 
-/** Twin of src/glsl/aa/pulseBox.glsl: exact average of the pulse train over the linearised pixel footprint. */
+/** Twin of slPulseBox (src/glsl/aa/pulseBox.glsl): exact average of the pulse train over the linearised pixel footprint. */
 export function pulseBox(x: number, dx: number, dy: number, w: number): number {
   const h = Math.max(0.5 * Math.max(Math.abs(dx), Math.abs(dy)), 1e-7);
   const k = Math.max(0.5 * Math.min(Math.abs(dx), Math.abs(dy)), 0.01 * h);

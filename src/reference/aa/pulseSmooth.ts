@@ -1,7 +1,7 @@
 import { smoothstep } from '../vec3';
 import { pulseCentre } from './pulse';
 
-/** Twin of src/glsl/aa/pulseSmooth.glsl: both edges of each period smoothed over [-e, e]. */
+/** Twin of slPulseSmooth (src/glsl/aa/pulseSmooth.glsl): both edges of each period smoothed over [-e, e]. */
 export function pulseSmooth(x: number, w: number, e: number): number {
   e = Math.max(e, 1e-6);
   const c = pulseCentre(x, w);

@@ -1,6 +1,6 @@
 import { sign } from './vec2';
 
-/** Twin of src/glsl/aa/trapezoidCdf.glsl: P(U(-h,h) + U(-k,k) < d), h >= k. */
+/** Twin of slTrapezoidCdf (src/glsl/aa/trapezoidCdf.glsl): P(U(-h,h) + U(-k,k) < d), h >= k. */
 export function trapezoidCdf(d: number, h: number, k: number): number {
   h = Math.max(h, 1e-7);
   const s = Math.abs(d);

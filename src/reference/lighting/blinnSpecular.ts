@@ -1,6 +1,6 @@
 import { add, dot, scale, step, type Vec3 } from '../vec3';
 
-/** Twin of src/glsl/lighting/blinnSpecular.glsl */
+/** Twin of slBlinnSpecular (src/glsl/lighting/blinnSpecular.glsl). */
 export function blinnSpecular(n: Vec3, l: Vec3, e: Vec3, p: number): number {
   let h = add(l, e);
   h = scale(h, 1 / Math.sqrt(Math.max(dot(h, h), 1e-12)));

@@ -1,6 +1,6 @@
 import { clamp } from '../vec3';
 
-/** Twin of src/glsl/lighting/distanceAttenuation.glsl (three.js getDistanceAttenuation, given 1/cutoff). */
+/** Twin of slDistanceAttenuation (src/glsl/lighting/distanceAttenuation.glsl; three.js getDistanceAttenuation, given 1/cutoff). */
 export function distanceAttenuation(d: number, invCutoff: number, decay: number): number {
   const falloff = 1 / Math.max(Math.pow(d, decay), 0.01);
   const r = (d * invCutoff) ** 2;

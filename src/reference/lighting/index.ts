@@ -4,6 +4,8 @@ export * from './blinnSpecular';
 export * from './distanceAttenuation';
 export * from './spotAttenuation';
 export * from './hemisphereIrradiance';
+export * from './probeIrradiance';
+export * from './brdf';
 export * from './hemisphereAmbient';
 export * from './eyeVector';
 export * from './phongModel';

@@ -1,11 +1,11 @@
 import { dot, length, scale, sub, type Vec3 } from '../vec3';
 import { distanceAttenuation } from './distanceAttenuation';
 import { hemisphereAmbient } from './hemisphereAmbient';
-import type { PackedLight, PackedLights } from './packLights';
+import { PACKED_LIGHT_FLOATS, type PackedLight, type PackedLights } from './packLights';
 import { phongLight, phongTerms, type LightSums, type PhongOptions, type PhongSurface, type PhongTerms } from './phongModel';
 import { spotAttenuation } from './spotAttenuation';
 
-/** Twin of phongPackedLight in src/glsl/lighting/sceneLights.glsl. */
+/** Twin of slPhongPackedLight (src/glsl/lighting/phongPackedLight.glsl); the shadow factor is 1 (lit). */
 export function phongPackedLight(sums: LightSums, L: PackedLight, p: Vec3, n: Vec3, e: Vec3, shininess: number, o: PhongOptions): LightSums {
   const [x, y, z, w] = L.position;
   const toLight = sub([x, y, z], scale(p, w >= 0 ? 1 : 0));
@@ -17,7 +17,19 @@ export function phongPackedLight(sums: LightSums, L: PackedLight, p: Vec3, n: Ve
   return phongLight(sums, n, l, e, scale([r, g, b], k), shininess, o);
 }
 
-/** Twin of phongSceneLights in src/glsl/lighting/sceneLights.glsl. */
+/**
+ * Twin of slPhongLightSlot (src/glsl/lighting/phongLightSlot.glsl): light number i of the light
+ * texture's floats (four RGBA texels a light, as writeLightTexels writes them) added to the sums.
+ * shadowOf(slot) is the slot's shadow factor (1: no shadow).
+ */
+export function phongLightSlot(sums: LightSums, texels: ArrayLike<number>, i: number, p: Vec3, n: Vec3, e: Vec3, shininess: number, o: PhongOptions, shadowOf: (slot: number) => number = () => 1): LightSums {
+  const at = (t: number) => Array.from({ length: 4 }, (_, c) => texels[i * PACKED_LIGHT_FLOATS + t * 4 + c]) as [number, number, number, number];
+  const shadow = shadowOf(at(3)[0]);
+  const [r, g, b, cutoff] = at(1);
+  return phongPackedLight(sums, { position: at(0), colorCutoff: [r * shadow, g * shadow, b * shadow, cutoff], spot: at(2) }, p, n, e, shininess, o);
+}
+
+/** Twin of slPhongSceneLights (src/glsl/lighting/phongSceneLights.glsl), with the material's phongTerms applied. */
 export function phongSceneLights(s: PhongSurface, lights: PackedLights, p: Vec3, n: Vec3, e: Vec3, o: PhongOptions): PhongTerms {
   let sums: LightSums = { ambient: hemisphereAmbient(n, lights.ambient, lights.hemisphereGradient), diffuse: [0, 0, 0], specular: [0, 0, 0] };
   for (const L of lights.lights) sums = phongPackedLight(sums, L, p, n, e, s.shininess, o);

@@ -1,10 +1,10 @@
 import { fwidthEdge } from '../aa/fwidthEdge';
 import { pulse } from '../aa/pulse';
-import { pulseBoxHalfWidth } from '../aa/pulseBoxRms';
+import { pulseBoxHalfWidth } from '../aa/pulseBoxHalfWidth';
 import { pulseSmooth } from '../aa/pulseSmooth';
 import type { Vec2 } from '../aa/vec2';
 
-/** Twins of src/glsl/pattern/checker.glsl (w is not used). */
+/** Twins of slCheckerCombine, slChecker, slCheckerBlur, slCheckerFwidth, slCheckerBox (src/glsl/pattern/checker*.glsl; w is not used). */
 export const checkerCombine = (a: number, b: number): number => a * b + (1 - a) * (1 - b);
 export const checker = (uv: Vec2, f: number, _w: number): number => checkerCombine(pulse(uv[0] * f * 0.5, 0.5), pulse(uv[1] * f * 0.5, 0.5));
 export const checkerBlur = (uv: Vec2, f: number, _w: number, blur: number): number =>
@@ -13,7 +13,7 @@ export function checkerFwidth(uv: Vec2, dx: Vec2, dy: Vec2, f: number, _w: numbe
   const s = f * 0.5;
   return checkerCombine(pulseSmooth(uv[0] * s, 0.5, fwidthEdge(dx[0] * s, dy[0] * s)), pulseSmooth(uv[1] * s, 0.5, fwidthEdge(dx[1] * s, dy[1] * s)));
 }
-/** 4 slices along the footprint's longer side, each separable (see checker.glsl). */
+/** 4 slices along the footprint's longer side, each separable (see checkerBox.glsl). */
 export function checkerBox(uv: Vec2, dx: Vec2, dy: Vec2, f: number, _w: number): number {
   const s = f * 0.5;
   const gx: Vec2 = [dx[0] * s, dx[1] * s];

@@ -7,10 +7,9 @@ import { grid, gridBlur, gridBox, gridFwidth } from './grid';
 import { rings, ringsBlur, ringsBox, ringsFwidth } from './rings';
 import { stripes, stripesBlur, stripesBox, stripesFwidth } from './stripes';
 
-export type PatternName = 'stripes' | 'checker' | 'grid' | 'dots' | 'rings';
-export type AntialiasMode = 'none' | 'blur' | 'fwidth' | 'box' | 'supersample';
-export const PATTERN_NAMES: readonly PatternName[] = ['stripes', 'checker', 'grid', 'dots', 'rings'];
-export const ANTIALIAS_MODES: readonly AntialiasMode[] = ['none', 'blur', 'fwidth', 'box', 'supersample'];
+import type { AntialiasMode, PatternName } from './names';
+
+export { PATTERN_NAMES, ANTIALIAS_MODES, type PatternName, type AntialiasMode } from './names';
 
 type Point = (uv: Vec2, f: number, w: number) => number;
 type Blur = (uv: Vec2, f: number, w: number, blur: number) => number;
@@ -33,8 +32,8 @@ export interface PatternParams {
 }
 
 /**
- * Twin of the material's dispatch (src/materials/pattern/patternChunk.ts): the coverage of
- * color1 at uv, with dx, dy the screen derivatives of uv (the GPU's dFdx/dFdy).
+ * Twin of the material's dispatch, slPatternCoverage (src/materials/pattern/patternChunk.ts,
+ * not a library file): the coverage of color1 at uv, with dx, dy the screen derivatives of uv (the GPU's dFdx/dFdy).
  */
 export function patternCoverage(p: PatternParams, uv: Vec2, dx: Vec2, dy: Vec2): number {
   const fam = FAMILIES[p.pattern];

@@ -3,8 +3,9 @@ import { fwidthEdge } from '../aa/fwidthEdge';
 import { trapezoidCdf } from '../aa/trapezoidCdf';
 import { dot2, length2, type Vec2 } from '../aa/vec2';
 import { fract, mixScalar, smoothstep, step } from '../vec3';
+import { radialDirection } from './radialDirection';
 
-/** Twins of src/glsl/pattern/dots.glsl. */
+/** Twins of slDots, slDiscSmooth, slDotsBlur, slDotsFwidth, slDotsBox (src/glsl/pattern/dots*.glsl, discSmooth.glsl). */
 const cellOffset = (uv: Vec2, f: number): Vec2 => [fract(uv[0] * f) - 0.5, fract(uv[1] * f) - 0.5];
 
 export const dots = (uv: Vec2, f: number, w: number): number => 1 - step(0.5 * w, length2(cellOffset(uv, f)));
@@ -16,14 +17,9 @@ export function discSmooth(d: number, r: number, e: number): number {
 
 export const dotsBlur = (uv: Vec2, f: number, w: number, blur: number): number => discSmooth(length2(cellOffset(uv, f)), 0.5 * w, blur);
 
-export function dotsRadial(q: Vec2): Vec2 {
-  const d = length2(q);
-  return d >= 1e-12 ? [q[0] / d, q[1] / d] : [1, 0];
-}
-
 export function dotsFwidth(uv: Vec2, dx: Vec2, dy: Vec2, f: number, w: number): number {
   const q = cellOffset(uv, f);
-  const n = dotsRadial(q);
+  const n = radialDirection(q);
   return discSmooth(length2(q), 0.5 * w, fwidthEdge(dot2(n, dx) * f, dot2(n, dy) * f));
 }
 
@@ -32,7 +28,7 @@ export function dotsBox(uv: Vec2, dx: Vec2, dy: Vec2, f: number, w: number): num
   const gx: Vec2 = [dx[0] * f, dx[1] * f];
   const gy: Vec2 = [dy[0] * f, dy[1] * f];
   const q = cellOffset(uv, f);
-  const n = dotsRadial(q);
+  const n = radialDirection(q);
   const a = Math.abs(dot2(n, gx)), b = Math.abs(dot2(n, gy));
   const edge = trapezoidCdf(r - length2(q), 0.5 * Math.max(a, b), 0.5 * Math.min(a, b));
   const hx = 0.5 * Math.sqrt(gx[0] * gx[0] + gy[0] * gy[0]);

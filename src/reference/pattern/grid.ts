@@ -4,7 +4,7 @@ import { pulseBox } from '../aa/pulseBox';
 import { pulseSmooth } from '../aa/pulseSmooth';
 import type { Vec2 } from '../aa/vec2';
 
-/** Twins of src/glsl/pattern/grid.glsl. */
+/** Twins of slGridCombine, slGrid, slGridBlur, slGridFwidth, slGridBox (src/glsl/pattern/grid*.glsl). */
 export const gridCombine = (a: number, b: number): number => 1 - (1 - a) * (1 - b);
 export const grid = (uv: Vec2, f: number, w: number): number => gridCombine(pulse(uv[0] * f + 0.5 * w, w), pulse(uv[1] * f + 0.5 * w, w));
 export const gridBlur = (uv: Vec2, f: number, w: number, blur: number): number =>

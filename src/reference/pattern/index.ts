@@ -3,4 +3,5 @@ export * from './checker';
 export * from './grid';
 export * from './dots';
 export * from './rings';
+export * from './radialDirection';
 export * from './coverage';

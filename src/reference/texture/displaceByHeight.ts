@@ -1,7 +1,7 @@
 import { add, scale, type Vec3 } from '../vec3';
 
 /**
- * Twin of src/glsl/texture/displaceByHeight.glsl: a vertex moved along its normal by
+ * Twin of slDisplaceByHeight (src/glsl/texture/displaceByHeight.glsl): a vertex moved along its normal by
  * height × scale. In the vertex shader the height comes from textureLod at an explicit
  * level: there are no derivatives there, so no automatic level.
  */

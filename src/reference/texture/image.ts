@@ -30,13 +30,6 @@ export function imageFromFunction(width: number, height: number, f: (u: number, 
   return { width, height, data };
 }
 
-/** What an RGBA8 texture stores for those values (round to the nearest of 256 steps), back in 0..1. */
-export function quantize8(img: TexImage): TexImage & { data: Float32Array } {
-  const data = new Float32Array(img.data.length);
-  for (let k = 0; k < data.length; k++) data[k] = Math.round(Math.min(Math.max(img.data[k], 0), 1) * 255) / 255;
-  return { width: img.width, height: img.height, data };
-}
-
 /** The bytes of an RGBA8 texture for those values. */
 export function toBytes(img: TexImage): Uint8Array {
   const out = new Uint8Array(img.data.length);

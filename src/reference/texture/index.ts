@@ -9,3 +9,4 @@ export * from './selectMipLevel';
 export * from './boxDownsample';
 export * from './levelColor';
 export * from './displaceByHeight';
+export * from './sampleLevel';

@@ -1,7 +1,7 @@
 import type { Vec3 } from '../vec3';
 
 /**
- * Twin of src/glsl/texture/levelColor.glsl: one colour per mip level (linear RGB,
+ * Twin of slLevelColor (src/glsl/texture/levelColor.glsl): one colour per mip level (linear RGB,
  * every component a multiple of 0.2 so an RGBA8 texture stores it exactly), blended
  * between neighbours for a fractional level. The coloured mip chain paints level k
  * with levelColor(k) and the heat map paints the estimated λ with levelColor(λ), so

@@ -1,9 +1,9 @@
 /**
- * Twin of src/glsl/texture/mipLevelFromGradients.glsl: the level of detail λ that the
+ * Twin of slMipLevelFromGradients (src/glsl/texture/mipLevelFromGradients.glsl): the level of detail λ that the
  * hardware derives from how far uv moves to the next pixel (OpenGL ES 3.0 §3.8.10,
  * the isotropic form): ρ = max(|∂uv/∂x · size|, |∂uv/∂y · size|), λ = log2 ρ.
  * λ ≤ 0 is magnification (one texel covers a pixel or more); each +1 halves the
- * resolution. The GLSL's mipLevel(uv, size) feeds it dFdx(uv) and dFdy(uv); here the
+ * resolution. A fragment shader feeds it dFdx(uv) and dFdy(uv); here the
  * derivatives are arguments (for an affine view they are exact: uv per pixel).
  */
 export function mipLevelFromGradients(dx: readonly [number, number], dy: readonly [number, number], size: readonly [number, number]): number {

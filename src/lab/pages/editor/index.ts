@@ -1,6 +1,7 @@
 import { Color, Mesh, PointLight, DirectionalLight, AmbientLight, Scene, SphereGeometry, PlaneGeometry, type ShaderMaterial } from 'three';
 import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
 import { PatternMaterial } from '../../../materials/PatternMaterial';
+import { expandShadingLabChunks } from '../../../materials/glslChunks';
 import type { Schema } from '../../../params/schema';
 import { createPanel } from '../../core/controls';
 import type { LabPage, PageContext } from '../../core/page';
@@ -30,7 +31,7 @@ const EDITOR_SCHEMA = {
 function functionsIn(source: string): { name: string; line: number }[] {
   const out: { name: string; line: number }[] = [];
   source.split('\n').forEach((text, line) => {
-    const m = /^(?:float|vec[234]|void|mat[34]|bool|int|PhongTerms|PhongSurface|LightSums)\s+(\w+)\s*\(/.exec(text);
+    const m = /^(?:float|vec[234]|void|mat[34]|bool|int|SlLightSums)\s+(\w+)\s*\(/.exec(text);
     if (m) out.push({ name: m[1], line });
   });
   return out;
@@ -78,7 +79,10 @@ function mount(ctx: PageContext): () => void {
   scene.add(mesh);
 
   const stageKey = () => (state.values.stage === 'vertex' ? 'vertexShader' : 'fragmentShader');
-  let original = material[stageKey()];
+  // The material's shader with the library's chunks written out (three's own includes stay):
+  // every function it calls is there to read and edit, once.
+  const librarySource = () => expandShadingLabChunks(material[stageKey()]);
+  let original = librarySource();
   let lastGood = original;
   let pending: string | null = null;
 
@@ -173,7 +177,7 @@ function mount(ctx: PageContext): () => void {
     mesh.material = material;
     mesh.geometry.dispose();
     mesh.geometry = state.values.material === 'PhongModelMaterial' ? new SphereGeometry(1, 96, 48) : new PlaneGeometry(2.6, 2.6);
-    original = lastGood = material[stageKey()];
+    original = lastGood = librarySource();
     showSource(original);
     log.textContent = '';
     state.set('edit', '');
@@ -184,7 +188,7 @@ function mount(ctx: PageContext): () => void {
   });
   gui.add(proxy, 'stage', [...EDITOR_SCHEMA.stage.values]).onChange((v: string) => {
     if (state.set('stage', v)) {
-      original = lastGood = material[stageKey()];
+      original = lastGood = librarySource();
       showSource(original);
       state.set('edit', '');
     }
@@ -193,7 +197,7 @@ function mount(ctx: PageContext): () => void {
   const help = document.createElement('p');
   help.className = 'editor-help';
   help.textContent =
-    'The material’s own GLSL, as three compiles it (three adds its uniforms, attributes and #version in front). Try: make blinnSpecular return 0.0; replace lambert with the lecture’s abs(dot(n, l)); square the attenuation. A shader that does not compile is reported and the last good one keeps rendering. A compiled edit is kept in the URL: copy the link to share it.';
+    'The material’s own GLSL, as three compiles it, with the library’s chunks (#include <sl_…>) written out (three adds its uniforms, attributes and #version in front, and resolves its own includes). Try: make slBlinnSpecular return 0.0; replace slLambert’s max(dot(n, l), 0.0) with the lecture’s abs(dot(n, l)); square slDistanceAttenuation. A shader that does not compile is reported and the last good one keeps rendering. A compiled edit is kept in the URL: copy the link to share it.';
   ctx.panel.append(help);
 
   if (fromUrl !== null) compile();

@@ -12,12 +12,12 @@ import {
   type Object3D,
   type WebGLRenderer,
 } from 'three';
-import { GROUND_TRUTH_GLSL } from '../../../materials/pattern/patternGlsl';
+import { registerShadingLabChunks } from '../../../materials/glslChunks';
 
 // The error overlay: the picture and the ground truth rendered into linear float targets,
-// then colorError (src/glsl/aa/colorError.glsl) of each pixel shown as a heatmap.
+// then slColorError (src/glsl/aa/colorError.glsl) of each pixel shown as a heatmap.
 const FRAGMENT = /* glsl */ `
-${GROUND_TRUTH_GLSL}
+#include <sl_colorError>
 uniform sampler2D image;
 uniform sampler2D truth;
 uniform float maxError;
@@ -31,7 +31,7 @@ vec3 heat(float t) {
 void main() {
   vec4 a = texture2D(image, vUv);
   vec4 b = texture2D(truth, vUv);
-  float e = colorError(a.rgb, b.rgb);
+  float e = slColorError(a.rgb, b.rgb);
   vec3 bg = vec3(0.03);
   gl_FragColor = vec4(mix(bg, heat(clamp(e / maxError, 0.0, 1.0)), step(0.5, max(a.a, b.a))), 1.0);
 }
@@ -53,6 +53,7 @@ export class ErrorHeatmap {
   }
 
   constructor() {
+    registerShadingLabChunks(); // a ShaderMaterial of our own, built from the library's chunks
     const material = new ShaderMaterial({
       uniforms: { image: { value: this.image.texture }, truth: { value: this.truth.texture }, maxError: { value: this.maxError } },
       vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',

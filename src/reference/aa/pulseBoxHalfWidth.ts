@@ -1,11 +1,8 @@
 import { fract } from '../vec3';
 import { pulseIntegral1 } from './pulseIntegral';
 
-/** Twin of src/glsl/aa/pulseBoxRms.glsl. */
+/** Twin of slPulseBoxHalfWidth (src/glsl/aa/pulseBoxHalfWidth.glsl): the pulse train's average over [x - h, x + h]. */
 export function pulseBoxHalfWidth(x: number, h: number, w: number): number {
   const y = fract(x);
   return (pulseIntegral1(y + h, w) - pulseIntegral1(y - h, w)) / (2 * h);
 }
-
-export const pulseBoxRms = (x: number, dx: number, dy: number, w: number): number =>
-  pulseBoxHalfWidth(x, Math.max(0.5 * Math.sqrt(dx * dx + dy * dy), 1e-4), w);

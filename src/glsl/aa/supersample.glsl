@@ -1,7 +1,0 @@
-// supersampleOffset — where sample (i, j) of an n×n grid lies in the pixel footprint, as an
-// offset in the pattern's coordinate: the pixel square [-½, ½]² mapped by the screen
-// derivatives (dx, dy) of the coordinate. The lecture's "over-sampling", done in the shader.
-vec2 supersampleOffset(vec2 dx, vec2 dy, int i, int j, int n) {
-  vec2 s = (vec2(float(i), float(j)) + 0.5) / float(n) - 0.5;
-  return dx * s.x + dy * s.y;
-}
