@@ -17,6 +17,7 @@ const VALUES = [
   'MAX_LIGHTS', 'SHADOW_BUDGET', 'OptionError',
   // GLSL
   'LIGHTING_GLSL', 'LIGHTING_SOURCES', 'PATTERN_GLSL', 'PATTERN_SOURCES', 'AA_GLSL', 'AA_SOURCES', 'GROUND_TRUTH_GLSL', 'PATTERN_COVERAGE_GLSL', 'TEXTURE_GLSL', 'TEXTURE_SOURCES',
+  'registerShadingLabChunks', 'expandShadingLabChunks',
   // textures made in code
   'bakePattern', 'checkerboardTexture', 'uvGridTexture', 'zonePlateTexture', 'siemensStarTexture', 'mipColorTexture', 'hillsTexture',
 ].sort();
