@@ -13,6 +13,8 @@ import { presets } from './presets';
 import { PROCEDURAL_PAGE_SCHEMA } from './state';
 
 const MATERIAL_PREFIX = 'm.';
+/** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame of a mount is drawn. */
+export const RENDERED_SIGNAL = 'procedural';
 const ERROR_SCALE = 0.15; // ErrorHeatmap.maxError
 // A long plane seen at a grazing angle: near its camera end it is magnified, far away minified.
 const PLANE_SIZE = 4;
@@ -72,6 +74,9 @@ function mount(ctx: PageContext): () => void {
   ctx.viewport.append(note);
   const legend = errorLegend();
   ctx.viewport.append(legend);
+  delete document.body.dataset.rendered;
+  let signalled = false;
+  const devicePixels = view.renderer.getPixelRatio();
 
   const { camera, orbit } = createOrbitCamera(view, { near: 0.01 });
   const home = (probe: string) => {
@@ -112,6 +117,13 @@ function mount(ctx: PageContext): () => void {
     truthSphere.setOptions({ ...m, frequency, antialias: 'supersample', samples: 8 });
     camera.zoom = Math.pow(2, Math.max(zoom, 0));
     camera.updateProjectionMatrix();
+    // The magnifier: fewer drawing-buffer pixels, each shown as a block (no smoothing).
+    const pixelSize = p.pixelSize as number;
+    if (view.renderer.getPixelRatio() !== devicePixels / pixelSize) {
+      view.renderer.setPixelRatio(devicePixels / pixelSize);
+      heatmap.invalidate();
+    }
+    view.canvas.style.imageRendering = pixelSize > 1 ? 'pixelated' : '';
     if (p.probe !== probe) {
       probe = p.probe as string;
       mesh.geometry.dispose();
@@ -154,10 +166,15 @@ function mount(ctx: PageContext): () => void {
     legend.style.display = overlay ? 'flex' : 'none';
     note.textContent = overlay
       ? `error against ${probe === 'plane' ? 'the ground truth: 16×16 samples over each pixel’s exact footprint' : 'an 8×8 supersampled reference'} (linear RGB)`
-      : `${String(mat.values.pattern)} · ${f.toPrecision(4)} periods per uv unit · zoom ${(page.values.zoom as number).toFixed(2)}`;
+      : `${String(mat.values.pattern)} · ${f.toPrecision(4)} periods per uv unit · zoom ${(page.values.zoom as number).toFixed(2)}${(page.values.pixelSize as number) > 1 ? ` · pixels ×${page.values.pixelSize}` : ''}`;
+    if (!signalled) {
+      signalled = true;
+      document.body.dataset.rendered = RENDERED_SIGNAL;
+    }
   });
 
   return () => {
+    if (signalled) delete document.body.dataset.rendered;
     stop();
     gui.destroy();
     orbit.dispose();

@@ -26,5 +26,15 @@ export const PROCEDURAL_PAGE_SCHEMA = {
     group: 'View',
     doc: 'error: per-pixel error against the ground truth (plane: 16×16 samples over the exact footprint; sphere: 8×8 supersampling), as a heatmap.',
   },
+  pixelSize: {
+    type: 'number',
+    integer: true,
+    default: 1,
+    min: 1,
+    max: 8,
+    ui: { min: 1, max: 8, step: 1 },
+    group: 'View',
+    doc: 'A magnifier for one-pixel effects (jaggies, fwidth’s one-pixel edge): the shader runs once per n×n block of screen pixels, shown as blocks.',
+  },
   spin: { type: 'boolean', default: false, group: 'View', doc: 'Slowly turn the probe (shows crawling and flicker).' },
 } as const satisfies Schema;
