@@ -16,6 +16,8 @@ import { presets } from './presets';
 import { TEXTURES_PAGE_SCHEMA } from './state';
 
 const MATERIAL_PREFIX = 'm.';
+/** The page's "rendered" signal: document.body.dataset.rendered, set once a frame of a mount is drawn with its image loaded. */
+export const RENDERED_SIGNAL = 'textures';
 // The page's starting look: good filtering, so 'no filtering' on the left shows what it buys.
 const BASE_STATE = { 'm.magFilter': 'linear', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '16', 'm.wrap': 'repeat' };
 // Survives remounts (presets remount the page); the user loaded it, the user replaces it.
@@ -59,6 +61,8 @@ function mount(given: PageContext): () => void {
   const legend = createLevelLegend(ctx.viewport);
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
+  delete document.body.dataset.rendered;
+  let signalled = false;
 
   const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200 });
 
@@ -172,9 +176,14 @@ function mount(given: PageContext): () => void {
     const size = img?.width ? `${img.width}×${img.height}, ${lastMipLevel(current!) + 1} levels` : 'loading…';
     const name = page.values.image === 'your image' && userImage ? userImage.name : String(page.values.image);
     note.textContent = `${name}: ${size} · device max anisotropy ${maxAnisotropy}`;
+    if (!signalled && current) {
+      signalled = true;
+      document.body.dataset.rendered = RENDERED_SIGNAL;
+    }
   });
 
   return () => {
+    if (signalled) delete document.body.dataset.rendered;
     stop();
     input.dispose();
     gui.destroy();
