@@ -32,7 +32,55 @@ export interface Preset {
   description: string;
   /** URL query entries (the schema's text forms). */
   state: Record<string, string>;
+  /**
+   * What the description says, as a check on the page's own rendering (the canvas pixels):
+   * a demo whose claim fails does not ship (test/browser/demoClaims.test.ts).
+   */
+  claim?: DemoClaim;
 }
+
+/** A rectangle of the canvas in fractions of its size: [left, top, right, bottom], top-left origin. */
+export type ClaimRect = readonly [number, number, number, number];
+export type ClaimRGB = readonly [number, number, number];
+
+/**
+ * Where a claim looks: a rectangle of the demo's own picture, or of another picture of the
+ * same page — the demo with some URL entries changed (`with`), or another demo (`demo`) —
+ * optionally mirrored left to right (to compare the two halves of a symmetric view).
+ */
+export type ClaimRegion = ClaimRect | { rect: ClaimRect; with?: Record<string, string>; demo?: string; mirror?: boolean };
+
+/**
+ * A demo's claim, evaluated on 8-bit sRGB canvas pixels. Luma is Rec. 709 on the bytes
+ * (0..255); RMSE is over the RGB bytes; mip levels are read back from the mip-colour /
+ * heat-map palette (levelColor).
+ */
+export type DemoClaim =
+  /** The pixel at `at` (fractions) is `rgb`, each channel within `tolerance`. */
+  | { kind: 'pixelEquals'; at: readonly [number, number]; rgb: ClaimRGB; tolerance: number; formula: string }
+  /** The mean luma of `a` is at least `by` below that of `b`. */
+  | { kind: 'regionDarker'; a: ClaimRegion; b: ClaimRegion; by: number }
+  /** The luma standard deviation of `a` (noise, moiré, shimmer) is at least `by` below that of `b`. */
+  | { kind: 'regionCalmer'; a: ClaimRegion; b: ClaimRegion; by: number }
+  /** The RGB RMSE between `a` and `b` (same size) is at least `rmse`. */
+  | { kind: 'regionsDiffer'; a: ClaimRegion; b: ClaimRegion; rmse: number }
+  /** The RGB RMSE between `a` and `b` (same size) is at most `rmse`. */
+  | { kind: 'regionsMatch'; a: ClaimRegion; b: ClaimRegion; rmse: number }
+  /**
+   * Along the rows of `region`, the edges between the two colours are between `min` and
+   * `max` pixels wide on average (pixels of neither colour, within `tolerance`, between them).
+   */
+  | { kind: 'edgeWidth'; region: ClaimRegion; colors: readonly [ClaimRGB, ClaimRGB]; tolerance: number; min?: number; max?: number }
+  /** At least `atLeast` of the pixels of `region` are one of `colors` (within `tolerance`). */
+  | { kind: 'onlyColors'; region: ClaimRegion; colors: readonly ClaimRGB[]; tolerance: number; atLeast: number }
+  /** The mean mip level read in `a` is at least `by` levels finer (lower) than in `b`. */
+  | { kind: 'finerLevels'; a: ClaimRegion; b: ClaimRegion; by: number }
+  /** The mean mip levels read in `a` and `b` are within `within` levels of each other. */
+  | { kind: 'levelsMatch'; a: ClaimRegion; b: ClaimRegion; within: number }
+  /** The mean mip level read in `region` is between `min` and `max`. */
+  | { kind: 'meanLevel'; region: ClaimRegion; min: number; max: number }
+  /** Every one of these. */
+  | { kind: 'all'; of: readonly DemoClaim[] };
 
 export interface PageContext {
   /** Fills the space left of the panel; put canvases here. Resizes with the window (observe it). */
