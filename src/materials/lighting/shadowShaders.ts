@@ -30,11 +30,13 @@ function threeShadowFunctions(stage: Stage): string {
 }
 
 // One slot's shadow: the fragment's world position pushed along the world normal by the
-// slot's normalBias, into the light's shadow space, filtered as three filters it.
+// slot's normalBias, into the light's shadow space, filtered as three filters it. An empty
+// slot (intensity 0) is skipped by a branch on a uniform, which a GPU takes for all its
+// lanes at once (a CPU rasteriser like SwiftShader still pays for both sides).
 const slot2D = (i: number) => /* glsl */ `
-  slShadows[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
+  if (slShadowParams[${i}].x > 0.0) slShadows[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
 const slotPoint = (i: number) => /* glsl */ `
-  slShadows[${SHADOW_SLOTS_2D + i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
+  if (slShadowParams[${SHADOW_SLOTS_2D + i}].x > 0.0) slShadows[${SHADOW_SLOTS_2D + i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
 const range = (n: number) => Array.from({ length: n }, (_, i) => i);
 
 type Stage = 'vertex' | 'fragment';
