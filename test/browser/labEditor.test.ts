@@ -66,7 +66,8 @@ describe('the Shader editor page', () => {
   it('a shader that does not compile is reported with its line, and the last good one keeps rendering', async () => {
     const good = await shot();
     await edit('float slLambert(vec3 n, vec3 l) {', 'float slLambert(vec3 n, vec3 l) {\n  undefinedThing;');
-    await lab.page.waitForTimeout(600);
+    // SwiftShader compiles on the CPU: wait for the verdict rather than a fixed time (600 ms was too short under load).
+    await lab.page.waitForFunction(() => /Did not compile|Compiled/.test(document.querySelector('.editor-log')?.textContent ?? ''), null, { timeout: 30_000 });
     const logText = (await lab.page.locator('.editor-log').textContent()) ?? '';
     expect(logText).toMatch(/Did not compile/);
     expect(logText).toMatch(/line \d+: .*undefinedThing/);
