@@ -216,7 +216,7 @@ export const presets: Preset[] = [
         // The right half is MeshPhongMaterial's, lights not compensated.
         { kind: 'regionsMatch', a: RIGHT_HALF, b: { rect: RIGHT_HALF, with: { compare: 'MeshPhongMaterial', piCompensate: 'false' } }, rmse: 1.5 },
         // … and not the classic model's.
-        { kind: 'regionsDiffer', a: RIGHT_HALF, b: { rect: RIGHT_HALF, with: { compare: 'off' } }, rmse: 10 },
+        { kind: 'regionsDiffer', a: RIGHT_HALF, b: { rect: RIGHT_HALF, with: { compare: 'off' } }, rmse: 15 },
       ],
     },
   },
