@@ -3,7 +3,7 @@ import { SHADOW_BUDGET } from '../../params/lighting';
 
 /** Shadow slots: 0 … 3 directional and spot lights (2D maps), 4 … 5 point lights (cube maps), 6 none. */
 export const SHADOW_SLOTS_2D = SHADOW_BUDGET.directionalAndSpot;
-export const SHADOW_SLOTS_POINT = SHADOW_BUDGET.point;
+export const SHADOW_SLOTS_POINT = SHADOW_BUDGET.point;// The slots' factors live in two vectors (see slShadowOf): SHADOW_BUDGET holds 2 to 4 of each kind.
 export const NO_SHADOW_SLOT = SHADOW_SLOTS_2D + SHADOW_SLOTS_POINT;
 
 /**
@@ -34,9 +34,9 @@ function threeShadowFunctions(stage: Stage): string {
 // slot (intensity 0) is skipped by a branch on a uniform, which a GPU takes for all its
 // lanes at once (a CPU rasteriser like SwiftShader still pays for both sides).
 const slot2D = (i: number) => /* glsl */ `
-  if (slShadowParams[${i}].x > 0.0) slShadows[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
+  if (slShadowParams[${i}].x > 0.0) slShadow2D[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
 const slotPoint = (i: number) => /* glsl */ `
-  if (slShadowParams[${SHADOW_SLOTS_2D + i}].x > 0.0) slShadows[${SHADOW_SLOTS_2D + i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
+  if (slShadowParams[${SHADOW_SLOTS_2D + i}].x > 0.0) slShadowPoint[${i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
 const range = (n: number) => Array.from({ length: n }, (_, i) => i);
 
 type Stage = 'vertex' | 'fragment';
@@ -49,9 +49,14 @@ type Stage = 'vertex' | 'fragment';
 export function shadowPars(stage: Stage): string {
   return /* glsl */ `
 #define SL_NO_SHADOW ${NO_SHADOW_SLOT}
-float slShadows[${NO_SHADOW_SLOT + 1}];
+vec${SHADOW_SLOTS_2D} slShadow2D;
+vec${SHADOW_SLOTS_POINT} slShadowPoint;
+// The slot's factor by a one-hot select in registers: an array indexed by a per-pixel value is
+// a memory gather per pixel on a CPU rasteriser (SwiftShader), and costs as much as the light.
 float slShadowOf(int slot) {
-  return slShadows[slot];
+  vec${SHADOW_SLOTS_2D} a = vec${SHADOW_SLOTS_2D}(equal(ivec${SHADOW_SLOTS_2D}(slot), ivec${SHADOW_SLOTS_2D}(${range(SHADOW_SLOTS_2D).join(', ')})));
+  vec${SHADOW_SLOTS_POINT} b = vec${SHADOW_SLOTS_POINT}(equal(ivec${SHADOW_SLOTS_POINT}(slot), ivec${SHADOW_SLOTS_POINT}(${range(SHADOW_SLOTS_POINT).map((i) => SHADOW_SLOTS_2D + i).join(', ')})));
+  return dot(a, slShadow2D) + dot(b, slShadowPoint) + float(slot == SL_NO_SHADOW);
 }
 #ifdef SL_SHADOWS
 ${threeShadowFunctions(stage)}
@@ -91,7 +96,8 @@ float slShadowFactorPoint(SL_SHADOW_CUBE map, int i, vec3 worldPosition, vec3 wo
 #endif
 
 void slComputeShadows(vec3 worldPosition, vec3 worldNormal) {
-  for (int i = 0; i <= SL_NO_SHADOW; i++) slShadows[i] = 1.0;
+  slShadow2D = vec${SHADOW_SLOTS_2D}(1.0);
+  slShadowPoint = vec${SHADOW_SLOTS_POINT}(1.0);
 #ifdef SL_SHADOWS
   if (!receiveShadow) return;
 ${range(SHADOW_SLOTS_2D).map(slot2D).join('')}
