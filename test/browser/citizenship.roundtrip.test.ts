@@ -4,7 +4,8 @@
 // custom material; whether the type was known without it is reported. Each copy is drawn on
 // the same sphere in the same scene as the original: the pictures must be identical.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
+import { decodePixels, openHarness, type HarnessPage } from './harness/page';
+import type { RoundTripResult as RoundTrip } from './page/scenes/citizenshipRoundTrips';
 import { pixelStats } from './lighting/pixelStats';
 
 let h: HarnessPage;
@@ -13,16 +14,6 @@ beforeAll(async () => {
 });
 afterAll(async () => h?.close());
 
-interface RoundTrip {
-  original: EncodedPixels;
-  originalAgain: EncodedPixels;
-  clone: EncodedPixels;
-  copy: EncodedPixels;
-  materialLoader: EncodedPixels;
-  objectLoader: EncodedPixels;
-  types: Record<string, string>;
-  knownBeforeRegistering: boolean;
-}
 
 const SUBJECTS = [
   ['PhongModelMaterial, brdf three: colour, specular, emissive, a map, side DoubleSide, transparent, opacity', 'phongThree'],
