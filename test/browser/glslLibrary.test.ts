@@ -56,7 +56,7 @@ const LIGHTS = `#include <common>
 #include <lights_pars_begin>
 uniform vec3 slAmbientLight;
 uniform mat3 slHemisphereGradient;
-uniform vec3 slLightProbe[ 9 ];
+uniform vec3 slProbeQuadratic[ 6 ];
 uniform highp sampler2D slLightData;
 uniform int slLightCount;
 float slShadowOf(int slot) { return 1.0; }`;

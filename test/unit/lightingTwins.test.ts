@@ -122,19 +122,28 @@ describe('packed lights', () => {
 });
 
 describe('the twins of the probe, the BRDF factors and the light texture', () => {
-  it("probeIrradiance is three's SphericalHarmonics3.getIrradianceAt", async () => {
-    const { SphericalHarmonics3, Vector3 } = await import('three');
+  it("the probes folded into ambient + gradient·n + probeIrradiance(n) are three's SphericalHarmonics3.getIrradianceAt, in any lighting space", async () => {
+    const { LightProbe, Matrix3, Matrix4, SphericalHarmonics3, Vector3 } = await import('three');
     const { probeIrradiance } = await import('../../src/reference/lighting/index');
+    const { foldProbes, probeCoefficients } = await import('../../src/materials/lighting/probeFold');
     const sh = new SphericalHarmonics3();
     sh.coefficients.forEach((c, i) => c.set(0.1 * i, 0.3 - 0.05 * i, Math.sin(i)));
-    const coefficients = sh.coefficients.map((c) => [c.x, c.y, c.z] as Vec3);
-    for (const nn of [[0, 1, 0], [1, 0, 0], [0.3, -0.8, 0.5], [0, 0, -1]] as Vec3[]) {
-      const n = normalize(nn);
-      const three = sh.getIrradianceAt(new Vector3(...n), new Vector3());
-      const ours = probeIrradiance(n, coefficients);
-      expect(ours[0]).toBeCloseTo(three.x, 12);
-      expect(ours[1]).toBeCloseTo(three.y, 12);
-      expect(ours[2]).toBeCloseTo(three.z, 12);
+    const probe = new LightProbe(sh, 0.8);
+    // view → world: the rotation of a camera's matrixWorld; world space: identity
+    const rotation = new Matrix3().setFromMatrix4(new Matrix4().makeRotationFromQuaternion(new (await import('three')).Quaternion().setFromAxisAngle(new Vector3(1, 2, 3).normalize(), 0.9)));
+    for (const toWorld of [new Matrix3(), rotation]) {
+      const f = foldProbes(probeCoefficients([probe]), toWorld);
+      for (const nn of [[0, 1, 0], [1, 0, 0], [0.3, -0.8, 0.5], [0, 0, -1]] as Vec3[]) {
+        const n = normalize(nn);
+        const world = new Vector3(...n).applyMatrix3(toWorld);
+        const three = sh.getIrradianceAt(world, new Vector3()).multiplyScalar(0.8);
+        const quad = probeIrradiance(n, f.quadratic);
+        const g = f.gradient;
+        for (let i = 0; i < 3; i++) {
+          const ours = f.ambient[i] + g[i] * n[0] + g[3 + i] * n[1] + g[6 + i] * n[2] + quad[i];
+          expect(ours).toBeCloseTo([three.x, three.y, three.z][i], 10);
+        }
+      }
     }
   });
 

@@ -18,7 +18,7 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   ambient: (v) => ['SL_OWN_AMBIENT', v !== null],
 };
 const UNROLLED_COUNT = 'SL_UNROLLED_LIGHT_COUNT';
-const LIGHT_UNIFORM_NAMES = Object.keys({ slAmbientLight: 0, slHemisphereGradient: 0, slLightProbe: 0, slLightData: 0, slLightCount: 0, ...createShadowUniforms() }) as (keyof LightUniforms)[];
+const LIGHT_UNIFORM_NAMES = Object.keys({ slAmbientLight: 0, slHemisphereGradient: 0, slProbeQuadratic: 0, slLightData: 0, slLightCount: 0, ...createShadowUniforms() }) as (keyof LightUniforms)[];
 
 // renderer.shadowMap.type → the filter define (three's generateShadowMapTypeDefine: PCF unless Basic or VSM).
 const shadowTypeDefine = (type: number): string => (type === BasicShadowMap ? 'SL_SHADOWMAP_BASIC' : type === VSMShadowMap ? 'SL_SHADOWMAP_VSM' : 'SL_SHADOWMAP_PCF');

@@ -11,7 +11,6 @@ import {
   type DirectionalLight,
   type HemisphereLight,
   type Light,
-  type LightProbe,
   type Object3D,
   type PointLight,
   type SpotLight,
@@ -22,6 +21,9 @@ import { PACKED_LIGHT_FLOATS, packLights, writeLightTexels, type LightSet } from
 import type { Vec3 } from '../../reference/vec3';
 import { NO_SHADOW_SLOT } from './shadowShaders';
 import { assignShadowSlots, createShadowUniforms } from './shadowSlots';
+import { applyFoldedProbes, foldProbes, probeCoefficients } from './probeFold';
+
+const _toWorld = new Matrix3();
 
 /** A validated fixed light (see FIXED_LIGHT_SCHEMA). */
 export interface FixedLight {
@@ -43,7 +45,7 @@ export function createLightUniforms() {
   return {
     slAmbientLight: { value: new Color(0, 0, 0) },
     slHemisphereGradient: { value: new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0) },
-    slLightProbe: { value: Array.from({ length: 9 }, () => new Vector3()) },
+    slProbeQuadratic: { value: Array.from({ length: 6 }, () => new Vector3()) },
     slLightData: { value: lightData },
     slLightCount: { value: 0 },
     ...createShadowUniforms(),
@@ -114,15 +116,6 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
   return set;
 }
 
-// LightProbes: three sums their coefficients × intensity (WebGLLights.setup).
-function writeProbes(lights: readonly Light[], out: Vector3[]): void {
-  for (const v of out) v.set(0, 0, 0);
-  for (const l of lights as LightProbe[]) {
-    if (!l.isLightProbe) continue;
-    for (let j = 0; j < 9; j++) out[j].addScaledVector(l.sh.coefficients[j], l.intensity);
-  }
-}
-
 let warnedCount = false;
 const _scratch = new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS);
 
@@ -157,8 +150,10 @@ export class LightPack {
 
   update(lights: readonly Light[], renderer: WebGLRenderer, camera: Camera, space: 'view' | 'world', fixed: readonly FixedLight[]): void {
     const slots = assignShadowSlots(lights, renderer, this.uniforms);
-    writeProbes(lights, this.uniforms.slLightProbe.value);
     this.count = updateLightUniforms(this.uniforms, lightSet(lights, fixed, camera, space, slots));
+    const u = this.uniforms;
+    const toWorld = space === 'view' ? _toWorld.setFromMatrix4(camera.matrixWorld) : _toWorld.identity();
+    applyFoldedProbes(foldProbes(probeCoefficients(lights), toWorld), u.slAmbientLight.value, u.slHemisphereGradient.value, u.slProbeQuadratic.value);
   }
 
   dispose(): void {

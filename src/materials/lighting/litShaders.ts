@@ -6,7 +6,7 @@ import { shadowPars } from './shadowShaders';
 const LIGHT_UNIFORMS = /* glsl */ `
 uniform vec3 slAmbientLight;
 uniform mat3 slHemisphereGradient;
-uniform vec3 slLightProbe[ 9 ];
+uniform vec3 slProbeQuadratic[ 6 ];
 uniform highp sampler2D slLightData;
 uniform int slLightCount;
 `;
