@@ -1,3 +1,4 @@
+import { renderedSignal } from '../../core/renderedSignal';
 import {
   Color,
   DirectionalLight,
@@ -82,8 +83,7 @@ function mount(given: PageContext): () => void {
   const explanation = Object.assign(document.createElement('div'), { className: 'lab-overlay-note lighting-explain' });
   Object.assign(explanation.style, { left: 'auto', right: '10px', maxWidth: 'min(36%, 420px)', whiteSpace: 'normal', lineHeight: '1.35', fontSize: '11px', fontFamily: 'var(--font)' });
   ctx.viewport.append(note, explanation);
-  delete document.body.dataset.rendered;
-  let signalled = false;
+  const rendered = renderedSignal(RENDERED_SIGNAL);
 
   const { camera, orbit } = createOrbitCamera(view);
   camera.position.set(0, 0, CAMERA_DISTANCE);
@@ -230,14 +230,11 @@ function mount(given: PageContext): () => void {
     const programs = view.renderer.info.programs ?? [];
     const count = (name: string) => programs.filter((pr) => pr.name === name).length;
     note.textContent = `shader programs — PhongModelMaterial: ${count('PhongModelMaterial')} · MeshPhongMaterial: ${count('MeshPhongMaterial')}`;
-    if (!signalled) {
-      signalled = true;
-      document.body.dataset.rendered = RENDERED_SIGNAL;
-    }
+    rendered.raise();
   });
 
   return () => {
-    if (signalled) delete document.body.dataset.rendered;
+    rendered.clear();
     stop();
     gui.destroy();
     orbit.dispose();

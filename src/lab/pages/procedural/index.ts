@@ -1,3 +1,4 @@
+import { renderedSignal } from '../../core/renderedSignal';
 import { AmbientLight, Color, DirectionalLight, Mesh, PlaneGeometry, Scene, SphereGeometry, type BufferGeometry, type Material } from 'three';
 import { PatternGroundTruthMaterial } from '../../../materials/pattern/PatternGroundTruthMaterial';
 import { PatternMaterial } from '../../../materials/PatternMaterial';
@@ -74,8 +75,7 @@ function mount(ctx: PageContext): () => void {
   ctx.viewport.append(note);
   const legend = errorLegend();
   ctx.viewport.append(legend);
-  delete document.body.dataset.rendered;
-  let signalled = false;
+  const rendered = renderedSignal(RENDERED_SIGNAL);
   const devicePixels = view.renderer.getPixelRatio();
 
   const { camera, orbit } = createOrbitCamera(view, { near: 0.01 });
@@ -167,14 +167,11 @@ function mount(ctx: PageContext): () => void {
     note.textContent = overlay
       ? `error against ${probe === 'plane' ? 'the ground truth: 16×16 samples over each pixel’s exact footprint' : 'an 8×8 supersampled reference'} (linear RGB)`
       : `${String(mat.values.pattern)} · ${f.toPrecision(4)} periods per uv unit · zoom ${(page.values.zoom as number).toFixed(2)}${(page.values.pixelSize as number) > 1 ? ` · pixels ×${page.values.pixelSize}` : ''}`;
-    if (!signalled) {
-      signalled = true;
-      document.body.dataset.rendered = RENDERED_SIGNAL;
-    }
+    rendered.raise();
   });
 
   return () => {
-    if (signalled) delete document.body.dataset.rendered;
+    rendered.clear();
     stop();
     gui.destroy();
     orbit.dispose();

@@ -1,3 +1,4 @@
+import { renderedSignal } from '../../core/renderedSignal';
 import './scene.css';
 import type { DirectionalLight, Fog, Group, Light, Object3D, Scene, SpotLight } from 'three';
 import { SHADOW_BUDGET } from '../../../params/lighting';
@@ -66,7 +67,7 @@ async function addModels(scene: Scene, materials: MaterialSwitch, problems: Prob
 }
 
 function mount(ctx: PageContext): () => void {
-  delete document.body.dataset.rendered;
+  const rendered = renderedSignal(RENDERED_SIGNAL);
   const problems = new Problems(ctx.report);
   const state = createPageState(ctx, 'Scene page', SCENE_PAGE_SCHEMA);
   problems.set('url', state.problems);
@@ -101,7 +102,7 @@ function mount(ctx: PageContext): () => void {
       orbit.update();
       if (state.values.turntable) models?.forEach((m, i) => (m.rotation.y += i % 2 ? -0.004 : 0.004));
       overlay.show(drawFrame(parts, state.values.view as ViewMode), countLights(scene), ++frames);
-      if (models && !document.body.dataset.rendered) document.body.dataset.rendered = RENDERED_SIGNAL;
+      if (models) rendered.raise();
     } catch (e) {
       problems.add('render', `A frame failed: ${(e as Error).message}`);
     }
@@ -109,7 +110,7 @@ function mount(ctx: PageContext): () => void {
 
   return () => {
     alive = false;
-    delete document.body.dataset.rendered;
+    rendered.clear();
     stop();
     unwatch();
     panel.gui.destroy();

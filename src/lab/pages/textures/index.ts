@@ -1,3 +1,4 @@
+import { renderedSignal } from '../../core/renderedSignal';
 import './textures.css';
 import { AmbientLight, Color, DirectionalLight, Mesh, PlaneGeometry, Scene, SphereGeometry, type Texture } from 'three';
 import { TextureMaterial } from '../../../materials/TextureMaterial';
@@ -61,8 +62,7 @@ function mount(given: PageContext): () => void {
   const legend = createLevelLegend(ctx.viewport);
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
-  delete document.body.dataset.rendered;
-  let signalled = false;
+  const rendered = renderedSignal(RENDERED_SIGNAL);
 
   const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200 });
 
@@ -176,14 +176,11 @@ function mount(given: PageContext): () => void {
     const size = img?.width ? `${img.width}×${img.height}, ${lastMipLevel(current!) + 1} levels` : 'loading…';
     const name = page.values.image === 'your image' && userImage ? userImage.name : String(page.values.image);
     note.textContent = `${name}: ${size} · device max anisotropy ${maxAnisotropy}`;
-    if (!signalled && current) {
-      signalled = true;
-      document.body.dataset.rendered = RENDERED_SIGNAL;
-    }
+    if (current) rendered.raise();
   });
 
   return () => {
-    if (signalled) delete document.body.dataset.rendered;
+    rendered.clear();
     stop();
     input.dispose();
     gui.destroy();
