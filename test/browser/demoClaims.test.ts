@@ -13,8 +13,8 @@ import { textOf } from './harness/labPage';
 const modules = import.meta.glob<{ presets: Preset[] }>('../../src/lab/pages/*/presets.ts', { eager: true });
 const pages = Object.entries(modules).map(([path, m]) => ({ id: /pages\/([^/]+)\/presets\.ts$/.exec(path)![1], presets: m.presets }));
 
-// Pages whose demos do not state claims yet (owned elsewhere): listed as to-dos, not silently passed.
-const WITHOUT_CLAIMS = new Set(['scene']);
+// Pages whose demos do not state claims yet: listed as to-dos, not silently passed (none now).
+const WITHOUT_CLAIMS = new Set<string>([]);
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
 let lab: Lab;
