@@ -23,7 +23,7 @@ const UNIFORMS: Record<string, string> = { frequency: 'slFrequency', width: 'slW
 // The options as properties (installed by SchemaMaterial on first construction), typed from the schema.
 export interface PatternMaterial extends ValuesOf<typeof PATTERN_SCHEMA> {}
 
-export class PatternMaterial extends LitMaterial {
+export class PatternMaterial extends LitMaterial<PatternOptions> {
   declare readonly isPatternMaterial: true;
 
   static readonly schema = PATTERN_SCHEMA;

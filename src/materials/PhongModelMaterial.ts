@@ -29,7 +29,7 @@ const _m4 = new Matrix4();
 // The options as properties (installed by SchemaMaterial on first construction), typed from the schema; three's as MeshPhongMaterial has them.
 export interface PhongModelMaterial extends ValuesOf<typeof PHONG_MODEL_SCHEMA>, Pick<MeshPhongMaterial, keyof typeof PHONG_PARAMETERS> {}
 
-export class PhongModelMaterial extends LitMaterial {
+export class PhongModelMaterial extends LitMaterial<PhongModelOptions> {
   declare readonly isPhongModelMaterial: true;
   // The envMap given, and scene.environment's PMREM when none is (as MeshPhongMaterial uses it).
   declare private ownEnvMap: Texture | null;

@@ -25,7 +25,7 @@ function threeDefault(name: string): unknown {
  * base constructor already sets them) and must not rely on their own fields in
  * `applyParam`, which runs during construction.
  */
-export abstract class SchemaMaterial extends ShaderMaterial {
+export abstract class SchemaMaterial<Options extends object = object> extends ShaderMaterial {
   declare protected params: Record<string, ParamValue>;
   declare readonly schema: Schema;
   declare readonly owner: string;
@@ -93,7 +93,7 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   }
 
   /** Sets several options (ours and three's) at once; all are validated before any is applied. */
-  setOptions(options: object): this {
+  setOptions(options: Options): this {
     const { own, three } = this.splitOptions(options as Record<string, unknown>);
     const values = validateOptions(this.owner, this.schema, own);
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
@@ -115,7 +115,7 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   }
 
   /** Every option and base property of `source` (side included); textures are shared, as three's copy does. */
-  override copy(source: SchemaMaterial): this {
+  override copy(source: SchemaMaterial<object>): this {
     // Material's copy, not ShaderMaterial's: that one clones every uniform (shadow maps
     // included, which cannot be cloned), and initShader makes ours afresh anyway.
     Material.prototype.copy.call(this, source);
@@ -143,7 +143,7 @@ export abstract class SchemaMaterial extends ShaderMaterial {
   override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
     Material.prototype.fromJSON.call(this, json, textures);
     const ours = (json as MaterialJSON & { shadingLab?: Record<string, unknown> }).shadingLab;
-    if (ours) this.setOptions(optionsFromJSON(this.schema, ours, textures));
+    if (ours) this.setOptions(optionsFromJSON(this.schema, ours, textures) as Options);
     return this;
   }
 }

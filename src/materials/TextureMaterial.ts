@@ -42,7 +42,7 @@ const IDENTITY = new Matrix3();
 // The options as properties (installed by SchemaMaterial on first construction), typed from the schema.
 export interface TextureMaterial extends ValuesOf<typeof TEXTURE_SCHEMA> {}
 
-export class TextureMaterial extends LitMaterial {
+export class TextureMaterial extends LitMaterial<TextureMaterialOptions> {
   declare readonly isTextureMaterial: true;
   // Not a class field: applyParam runs inside the base constructor, before fields exist.
   declare private sampled: SampledMap;

@@ -214,7 +214,7 @@ describe('PhongModelMaterial bad input: the error names the option, the value an
 
   it('setOptions validates all options before applying any', () => {
     const m = new PhongModelMaterial({ shininess: 10 });
-    expect(() => m.setOptions({ shininess: 50, space: 'nowhere' })).toThrow(/space/);
+    expect(() => m.setOptions({ shininess: 50, space: 'nowhere' as never })).toThrow(/space/);
     expect(m.shininess).toBe(10);
   });
 });

@@ -147,7 +147,7 @@ describe('TextureMaterial errors name the option, the value and what is allowed'
   });
   it('a bad value leaves the material as it was', () => {
     const m = new TextureMaterial({ bias: 1 });
-    expect(() => m.setOptions({ bias: 2, lod: 'nope' })).toThrow(OptionError);
+    expect(() => m.setOptions({ bias: 2, lod: 'nope' as never })).toThrow(OptionError);
     expect(m.bias).toBe(1);
     expect(m.lod).toBe('auto');
   });

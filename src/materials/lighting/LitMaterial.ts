@@ -32,7 +32,7 @@ const SHADOW_DEFINES = ['SL_SHADOWMAP_BASIC', 'SL_SHADOWMAP_VSM', 'SL_SHADOWMAP_
  * texture shared by every material of the scene, so no change of lights ever needs a new
  * program. The subclass gives the surface colour (SurfaceChunks).
  */
-export abstract class LitMaterial extends SchemaMaterial {
+export abstract class LitMaterial<Options extends object = object> extends SchemaMaterial<Options> {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
   declare private ownPack: LightPack | null;

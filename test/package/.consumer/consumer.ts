@@ -83,5 +83,7 @@ new PhongModelMaterial({ fixedLights: [{ intensty: 2 }] });
 new PhongModelMaterial({ side: 'double' });
 // @ts-expect-error a property takes the option's values only
 lecture.specularModel = 'phongg';
+// @ts-expect-error setOptions takes the material's options only
+lecture.setOptions({ shinines: 4 });
 
 export { ambient, baked, converted, diffuse, glsl, limits, map, one, sameAsPattern, shininess, shininessDoc, textureOptions, truth, twins };

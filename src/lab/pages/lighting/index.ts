@@ -14,7 +14,7 @@ import {
   type Material,
 } from 'three';
 import type { ParamValue } from '../../../params/schema';
-import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
+import { PhongModelMaterial, type PhongModelOptions } from '../../../materials/PhongModelMaterial';
 import { PHONG_MODEL_SCHEMA } from '../../../params/lighting';
 import { addSchemaControls, createPanel } from '../../core/controls';
 import type { LabPage, PageContext } from '../../core/page';
@@ -144,7 +144,7 @@ function mount(given: PageContext): () => void {
       shading: other(p.compare === 'other shading', options.shading, 'fragment', 'vertex'),
       specularModel: other(p.compare === 'other specular model', options.specularModel, 'blinn', 'phong'),
       twoSided: other(p.compare === 'other twoSided', options.twoSided, true, false),
-    });
+    } as PhongModelOptions); // the page's values, validated again by setOptions
     // The plane shows both faces (three's DoubleSide: the back face's normal turned towards the
     // viewer), so that without twoSided a back face lit from behind is dark, not gone.
     if (p.probe === 'plane') ours.side = alt.side = DoubleSide;

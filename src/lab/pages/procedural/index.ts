@@ -1,7 +1,7 @@
 import { renderedSignal } from '../../core/renderedSignal';
 import { AmbientLight, Color, DirectionalLight, Mesh, PlaneGeometry, Scene, SphereGeometry, type BufferGeometry, type Material } from 'three';
 import { PatternGroundTruthMaterial } from '../../../materials/pattern/PatternGroundTruthMaterial';
-import { PatternMaterial } from '../../../materials/PatternMaterial';
+import { PatternMaterial, type PatternOptions } from '../../../materials/PatternMaterial';
 import { PATTERN_SCHEMA } from '../../../params/pattern';
 import { addSchemaControls, createPanel } from '../../core/controls';
 import type { LabPage, PageContext } from '../../core/page';
@@ -111,7 +111,7 @@ function mount(ctx: PageContext): () => void {
     const zoom = p.zoom as number;
     const frequency = (m.frequency as number) * Math.pow(2, Math.max(-zoom, 0));
     left.setOptions({ ...m, frequency });
-    right.setOptions({ ...m, frequency, antialias: p.compare === 'off' ? m.antialias : p.compare });
+    right.setOptions({ ...m, frequency, antialias: (p.compare === 'off' ? m.antialias : p.compare) as PatternOptions['antialias'] });
     const shared = { pattern: m.pattern, color1: m.color1, color2: m.color2, frequency, width: m.width };
     truthPlane.setOptions(shared);
     truthSphere.setOptions({ ...m, frequency, antialias: 'supersample', samples: 8 });
