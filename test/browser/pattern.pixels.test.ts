@@ -128,9 +128,11 @@ describe('every mode matches its twin (square-on, rotated plane: exact derivativ
             }
           }
           // Float32 on the GPU against float64 here: ≤ 3/255 on 99% of the plane's pixels, and never
-          // more than 12/255 for the filtered modes (a supersample point can land on either side of an edge).
+          // more than 12/255 for the filtered modes. Supersampling: a sample point can land on either
+          // side of an edge, which moves the coverage by one sample's weight (1/9 at 3×3): never more
+          // than that one point's worth: 62.6/255 in sRGB at most for these colours, so 64 with rounding (measured: 63).
           expect(within / total, `fraction within ${TOL}/255 (worst ${worst}/255)`).toBeGreaterThanOrEqual(0.99);
-          if (mode.antialias !== 'supersample') expect(worst, 'worst pixel, /255').toBeLessThanOrEqual(12);
+          expect(worst, 'worst pixel, /255').toBeLessThanOrEqual(mode.antialias === 'supersample' ? 64 : 12);
         });
       }
     }
