@@ -52,6 +52,10 @@ export class TextureMaterial extends LitMaterial<TextureMaterialOptions> {
   constructor(options: TextureMaterialOptions = {}) {
     super('TextureMaterial', TEXTURE_SCHEMA, options);
     Object.defineProperty(this, 'isTextureMaterial', { value: true });
+    // three's shadow pass displaces with the material's displacementMap, displacementScale and
+    // displacementBias (WebGLShadowMap's depth material copies them): without a bias of ours it
+    // would read undefined; 0 is what our height map adds (height × scale along the normal).
+    Object.defineProperty(this, 'displacementBias', { value: 0, enumerable: true });
     this.syncMap();
   }
 

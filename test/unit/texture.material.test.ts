@@ -151,4 +151,9 @@ describe('TextureMaterial errors name the option, the value and what is allowed'
     expect(m.bias).toBe(1);
     expect(m.lod).toBe('auto');
   });
+  it("gives three's shadow pass a displacement bias of 0 (its depth material copies displacementMap, displacementScale and displacementBias)", () => {
+    const m = new TextureMaterial({ displacementScale: 0.3 });
+    expect((m as unknown as { displacementBias: number }).displacementBias).toBe(0);
+    expect(m.displacementScale).toBe(0.3);
+  });
 });
