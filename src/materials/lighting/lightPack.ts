@@ -185,18 +185,13 @@ function framePacks(scene: Object3D, camera: Camera, renderer: WebGLRenderer): F
 }
 
 /**
- * The pack a material reads: shared by every material of the scene in this lighting space
- * (packed and uploaded once per scene, camera and frame), or the material's own `own` pack
- * when it has fixed lights of its own.
+ * The pack a material reads: shared by every material of the scene in this lighting space,
+ * or the material's own `own` pack when it has fixed lights of its own; either is packed
+ * (and uploaded if changed) once per scene, camera and frame, however many meshes it draws.
  */
 export function lightPackFor(scene: Object3D, camera: Camera, renderer: WebGLRenderer, space: 'view' | 'world', fixed: readonly FixedLight[], own: () => LightPack): LightPack {
   const f = framePacks(scene, camera, renderer);
-  if (fixed.length > 0) {
-    const pack = own();
-    pack.update(f.lights, renderer, camera, space, fixed);
-    return pack;
-  }
-  const pack = (f.packs[space] ??= new LightPack());
+  const pack = fixed.length > 0 ? own() : (f.packs[space] ??= new LightPack());
   if (!f.fresh.has(pack)) {
     pack.update(f.lights, renderer, camera, space, fixed);
     f.fresh.add(pack);
