@@ -37,7 +37,17 @@ export interface Preset {
    * a demo whose claim fails does not ship (test/browser/demoClaims.test.ts).
    */
   claim?: DemoClaim;
+  /**
+   * How the page shows what this demo compares: 'split' (one picture, a divider), 'side-by-side'
+   * (two views, one camera) or 'two-cameras' (the same scene from two viewpoints at once).
+   * Pages choose their default when it is absent.
+   */
+  layout?: DemoLayout;
+  /** The demo needs its own viewpoint: applying it resets the camera (otherwise the view survives demo changes). */
+  ownCamera?: boolean;
 }
+
+export type DemoLayout = 'split' | 'side-by-side' | 'two-cameras';
 
 /** A rectangle of the canvas in fractions of its size: [left, top, right, bottom], top-left origin. */
 export type ClaimRect = readonly [number, number, number, number];
