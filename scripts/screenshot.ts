@@ -2,7 +2,7 @@
 // Serves the repository with Vite, opens the lab in headless Chromium and saves a screenshot.
 import { chromium } from 'playwright-core';
 import { findChromium, LAUNCH_ARGS } from './chromium.mjs';
-import { startViteServer } from '../test/browser/harness/server';
+import { startViteServer } from '../tools/browser/server';
 
 const [hash = '#/lighting', out = 'docs/lab.png', w = '1400', h = '860'] = process.argv.slice(2);
 const { server, url } = await startViteServer();

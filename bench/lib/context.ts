@@ -1,7 +1,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser, type Page } from 'playwright-core';
-import { REPO_ROOT, startBrowserServer, startViteServer } from '../../test/browser/harness/server';
+import { REPO_ROOT, startBrowserServer, startViteServer } from '../../tools/browser/server';
 import { chromiumVersion, gitState, provenanceOf, webglInfo, type Provenance, type WebGLInfo } from './provenance';
 
 export interface BenchContext {

@@ -6,7 +6,7 @@ import { createHash } from 'node:crypto';
 import { availableParallelism, cpus, loadavg, platform, release } from 'node:os';
 import type { Browser, Page } from 'playwright-core';
 import { findChromium } from '../../scripts/chromium.mjs';
-import { REPO_ROOT } from '../../test/browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 export interface GitState {
   commit: string | null;

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { apiNames } from '../../scripts/apiNames';
-import { REPO_ROOT } from '../browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 // The public API, name by name: a change here is a change for every user, so it is made on
 // purpose (this list and src/index.ts together), never by an `export *` picking up a new

@@ -7,7 +7,7 @@ import { bundle, consumerDir } from '../../scripts/bundleSizes.mjs';
 import { PATTERN_SCHEMA } from '../../src/params/pattern';
 import { FIXED_LIGHT_SCHEMA, PHONG_MODEL_SCHEMA } from '../../src/params/lighting';
 import { TEXTURE_SCHEMA } from '../../src/params/texture';
-import { REPO_ROOT } from '../browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 // The package as a user gets it: `npm run build:lib` (the library, its declarations, the
 // specifier fix-up), the files `npm pack` would publish copied into a user's project

@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { REPO_ROOT } from '../browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 // The shaders are three's meshphong, chunk for chunk, with three's internal ShaderChunks
 // (src/materials/lighting/litShaders.ts): a minor release of three may rename or change

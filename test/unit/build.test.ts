@@ -3,7 +3,7 @@ import { join, relative } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { build } from 'vite';
 import { afterAll, describe, expect, it } from 'vitest';
-import { REPO_ROOT } from '../browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 // Built inside the repository so that the bare 'three' import resolves from node_modules.
 const outDir = join(REPO_ROOT, 'node_modules', '.cache', 'shading-lab-build-test');

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { describeOptions, flagsToQuery } from '../../src/cli/flags';
+import { describeOptions, flagsToQuery } from '../../tools/cli/flags';
 import { PHONG_MODEL_SCHEMA } from '../../src/params/lighting';
 import { LIGHTING_PAGE_SCHEMA } from '../../src/lab/pages/lighting/state';
 

@@ -12,7 +12,7 @@ import { GLSL_SOURCES } from '../../src/materials/glslSources';
 import * as sources from '../../src/materials/glslSources';
 import { AA_GLSL, GROUND_TRUTH_GLSL, LIGHTING_GLSL, PATTERN_GLSL, TEXTURE_GLSL } from '../../src/index';
 import { PATTERN_NAMES } from '../../src/reference/pattern/names';
-import { REPO_ROOT } from '../browser/harness/server';
+import { REPO_ROOT } from '../../tools/browser/server';
 
 const GLSL_DIR = join(REPO_ROOT, 'src', 'glsl');
 const walk = (dir: string): string[] => readdirSync(dir).flatMap((f) => (statSync(join(dir, f)).isDirectory() ? walk(join(dir, f)) : [join(dir, f)]));

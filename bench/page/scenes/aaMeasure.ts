@@ -3,8 +3,8 @@
 import type { Material } from 'three';
 import { PatternGroundTruthMaterial } from '../../../src/materials/pattern/PatternGroundTruthMaterial';
 import { PatternMaterial, type PatternOptions } from '../../../src/materials/PatternMaterial';
-import { patternBuildPlane, patternFootprints, patternRenderLinear, type PlaneView } from '../../../test/browser/page/scenes/patternScenes';
-import { renderer } from '../../../test/browser/page/gl';
+import { patternBuildPlane, patternFootprints, patternRenderLinear, type PlaneView } from '../../../tools/page/patternPlane';
+import { renderer } from '../../../tools/page/gl';
 import { bakedPatternMaterial } from './textureBaked';
 
 export interface MeasureArgs {

@@ -1,7 +1,7 @@
 import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, type Material } from 'three';
 import { PhongModelMaterial } from '../../../src/materials/PhongModelMaterial';
 import { expandShadingLabChunks } from '../../../src/materials/glslChunks';
-import { renderer } from '../../../test/browser/page/gl';
+import { renderer } from '../../../tools/page/gl';
 
 
 export interface LightingBenchArgs {

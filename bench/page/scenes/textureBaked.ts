@@ -6,7 +6,7 @@ import { PatternMaterial } from '../../../src/materials/PatternMaterial';
 import { PatternGroundTruthMaterial } from '../../../src/materials/pattern/PatternGroundTruthMaterial';
 import { TextureMaterial } from '../../../src/materials/TextureMaterial';
 import { bakePattern } from '../../../src/textures/bakePattern';
-import { textureBenchRenderer, textureModeErrors, textureTimeFrames, textureGrazingView, textureRenderLinear } from './textureView';
+import { textureBenchRenderer, textureModeErrors, textureTimeFrames, textureGrazingView, textureRenderLinear } from '../../../tools/page/textureView';
 
 export interface BakedOptions {
   /** PatternMaterial options: pattern, color1, color2, frequency, width. */

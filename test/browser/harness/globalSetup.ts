@@ -1,5 +1,5 @@
 import type { TestProject } from 'vitest/node';
-import { startBrowserServer, startViteServer } from './server';
+import { startBrowserServer, startViteServer } from '../../../tools/browser/server';
 
 declare module 'vitest' {
   export interface ProvidedContext {

@@ -1,3 +1,3 @@
-import { registerScenes } from './registerScenes';
+import { registerScenes } from '../../../tools/page/registerScenes';
 
 registerScenes(import.meta.glob('./scenes/*.ts', { eager: true }));

@@ -46,7 +46,7 @@ import {
   type Material,
   type ShadowMapType,
 } from 'three';
-import { renderer, type EncodedPixels } from '../gl';
+import { renderer, type EncodedPixels } from '../../../../tools/page/gl';
 import { kit, type Built, type Make, type PairResult, type V3 } from './citizenshipKit';
 
 const SIZE = 256;

@@ -38,7 +38,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { PhongModelMaterial, type PhongModelOptions } from '../../../../src/materials/PhongModelMaterial';
-import { renderPixels, type EncodedPixels } from '../gl';
+import { renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
 export type V3 = [number, number, number];
 export type RGBA = [number, number, number, number];

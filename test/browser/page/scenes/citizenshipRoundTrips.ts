@@ -5,7 +5,7 @@ import { AmbientLight, DirectionalLight, DoubleSide, MaterialLoader, Mesh, Objec
 import { PatternMaterial, type PatternOptions } from '../../../../src/materials/PatternMaterial';
 import { PhongModelMaterial, type PhongModelOptions } from '../../../../src/materials/PhongModelMaterial';
 import { TextureMaterial, type TextureMaterialOptions } from '../../../../src/materials/TextureMaterial';
-import { renderer, renderPixels, type EncodedPixels } from '../gl';
+import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 import { kit } from './citizenshipKit';
 
 const SIZE = 256;

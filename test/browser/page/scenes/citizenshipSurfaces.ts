@@ -29,7 +29,7 @@ import {
 } from 'three';
 import { PatternMaterial, type PatternOptions } from '../../../../src/materials/PatternMaterial';
 import { TextureMaterial, type TextureMaterialOptions } from '../../../../src/materials/TextureMaterial';
-import { renderer, type EncodedPixels } from '../gl';
+import { renderer, type EncodedPixels } from '../../../../tools/page/gl';
 import { kit, type Built, type PairResult, type V3 } from './citizenshipKit';
 
 const SIZE = 256;

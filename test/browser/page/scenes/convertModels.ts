@@ -12,7 +12,7 @@ import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { phongParametersOf } from '../../../../src/materials/convert/phongParameters';
 import { convertToPhongModel, toPhongModel } from '../../../../src/materials/convert/toPhongModel';
 import type { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { renderer, renderPixels, type EncodedPixels } from '../gl';
+import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
 /** The test Vite server serves the repository root: three's Draco decoder, from node_modules. */
 const DRACO_PATH = '/node_modules/three/examples/jsm/libs/draco/';

@@ -3,7 +3,7 @@
 import { Color, Mesh, OrthographicCamera, PlaneGeometry, Scene, ShaderMaterial, Vector3 } from 'three';
 import { registerShadingLabChunks } from '../../../../src/materials/glslChunks';
 import { buildLightingScene, makeLight, type LightingSceneSpec } from '../../../shared/lightingScene';
-import { renderer, renderPixels } from '../gl';
+import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 /** The README's example ("The GLSL library"), word for word but for where the values come from. */
 export function userMaterial(u: { lightDirection: Vector3; lightColor: Color; ambient: Color; diffuse: Color; specular: Color; shininess: number }): ShaderMaterial {

@@ -1,6 +1,6 @@
 import { DirectionalLight, Fog, FogExp2, Mesh, MeshPhongMaterial, PerspectiveCamera, Plane, PlaneGeometry, Scene, SphereGeometry, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { renderer, renderPixels } from '../gl';
+import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 /**
  * Fog and clipping under Gouraud shading (shading: 'vertex'): with emissive-only materials the

@@ -1,6 +1,6 @@
 import { AmbientLight, DirectionalLight, Mesh, PCFShadowMap, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { renderer, renderPixels } from '../gl';
+import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 /**
  * A sphere's shadow on a plane tessellated to about a vertex per pixel, lit per fragment or

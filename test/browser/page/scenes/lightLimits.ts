@@ -1,6 +1,6 @@
 import { Mesh, PerspectiveCamera, PointLight, RectAreaLight, Scene, SphereGeometry, type Light } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { renderer, renderPixels } from '../gl';
+import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 // What console.warn is called with while `f` runs.
 function warningsOf<T>(f: () => T): { result: T; warnings: string[] } {

@@ -1,6 +1,6 @@
 import { AmbientLight, DirectionalLight, Mesh, MeshPhongMaterial, PerspectiveCamera, Scene, TorusKnotGeometry, type Material, type WebGLProgramParametersWithUniforms } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { renderer, renderPixels } from '../gl';
+import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 // Common onBeforeCompile recipes, written for three's own materials: each edits one of
 // three's #include hook points. Applied to MeshPhongMaterial and to ours, they must draw alike.

@@ -23,7 +23,7 @@ import { checkerboardTexture } from '../../../../src/textures/checkerboard';
 import { bakePattern } from '../../../../src/textures/bakePattern';
 import { textureFromFile } from '../../../../src/textures/imageFile';
 import { loadPhoto } from '../../../../src/textures/photo';
-import { renderer, renderPixels, type EncodedPixels } from '../gl';
+import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
 /** A texture described in JSON: the coloured mip chain, a checkerboard, or RGBA8 bytes. */
 export type TextureSpec =

@@ -7,8 +7,8 @@ import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
 import { findChromium, LAUNCH_ARGS } from '../../scripts/chromium.mjs';
-import { REPO_ROOT, startViteServer } from '../../test/browser/harness/server';
-import type { LabPage } from '../lab/core/page';
+import { REPO_ROOT, startViteServer } from '../browser/server';
+import type { LabPage } from '../../src/lab/core/page';
 import { describeOptions, flagsToQuery } from './flags';
 
 const USAGE = `usage: shading-lab <command>

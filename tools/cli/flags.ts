@@ -1,6 +1,6 @@
-import { allowedText, OptionError } from '../params/schema';
-import { parseParam } from '../params/url';
-import type { PageSchema } from '../lab/core/page';
+import { allowedText, OptionError } from '../../src/params/schema';
+import { parseParam } from '../../src/params/url';
+import type { PageSchema } from '../../src/lab/core/page';
 
 /**
  * Command-line flags for a lab page, from the same schemas as its controls and URL:

@@ -1,6 +1,6 @@
-// The benchmarks' minification view and float read-back, shared by textureBench.ts and
-// Every export of a scenes file is registered as a bench scene, hence the texture… prefix on these helpers.
-// textureBaked.ts: a plane at a grazing angle, rendered into linear float targets.
+// The texture minification view and float read-back, shared by textureMinification.ts and the
+// benchmark pages (bench/page/scenes/textureBench.ts, textureBaked.ts): a plane at a grazing
+// angle, rendered into linear float targets. The texture… prefix keeps these names apart from scenes'.
 import { FloatType, Mesh, PerspectiveCamera, PlaneGeometry, RGBAFormat, Scene, WebGLRenderer, WebGLRenderTarget, type Material } from 'three';
 
 let shared: WebGLRenderer | null = null;

@@ -1,9 +1,9 @@
 import { createServer, type ViteDevServer } from 'vite';
 import { chromium, type BrowserServer } from 'playwright-core';
 import { fileURLToPath } from 'node:url';
-import { findChromium, LAUNCH_ARGS } from '../../../scripts/chromium.mjs';
+import { findChromium, LAUNCH_ARGS } from '../../scripts/chromium.mjs';
 
-export const REPO_ROOT = fileURLToPath(new URL('../../../', import.meta.url));
+export const REPO_ROOT = fileURLToPath(new URL('../../', import.meta.url));
 
 /** A Vite dev server over the whole repository: the harness page, the lab and src/ all load from it. */
 export async function startViteServer(): Promise<{ server: ViteDevServer; url: string }> {
