@@ -6,7 +6,7 @@ import { zonePlateImage } from '../../src/textures/zonePlate';
 import { siemensStarImage } from '../../src/textures/siemensStar';
 import { hillsImage } from '../../src/textures/heightMap';
 import { mipColorTexture } from '../../src/textures/mipColors';
-import { tonemapToSRGB8 } from '../../src/textures/photo';
+import { tonemapToSRGB8 } from '../../src/lab/assets/photo';
 import { boxMipChain, texel } from '../../src/reference/texture/index';
 import { levelColor } from '../../src/reference/texture/levelColor';
 

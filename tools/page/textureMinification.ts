@@ -3,7 +3,7 @@
 import { MeshBasicMaterial, type Material, type Texture } from 'three';
 import { TextureMaterial, type TextureMaterialOptions } from '../../src/materials/TextureMaterial';
 import { checkerboardTexture } from '../../src/textures/checkerboard';
-import { loadPhoto } from '../../src/textures/photo';
+import { loadPhoto } from '../../src/lab/assets/photo';
 import { textureBenchRenderer, textureGrazingView, textureModeErrors, textureSupersampled } from './textureView';
 
 /** The modes the benchmark compares, as TextureMaterial options (or three's own material). */

@@ -2,7 +2,7 @@ import type { Texture } from 'three';
 import { bakePattern } from '../../../textures/bakePattern';
 import { checkerboardTexture } from '../../../textures/checkerboard';
 import { hillsTexture } from '../../../textures/heightMap';
-import { loadPhoto } from '../../../textures/photo';
+import { loadPhoto } from '../../assets/photo';
 import { siemensStarTexture } from '../../../textures/siemensStar';
 import { uvGridTexture } from '../../../textures/uvGrid';
 import { zonePlateTexture } from '../../../textures/zonePlate';

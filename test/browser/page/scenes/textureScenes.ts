@@ -22,7 +22,7 @@ import { mipColorTexture } from '../../../../src/textures/mipColors';
 import { checkerboardTexture } from '../../../../src/textures/checkerboard';
 import { bakePattern } from '../../../../src/textures/bakePattern';
 import { textureFromFile } from '../../../../src/textures/imageFile';
-import { loadPhoto } from '../../../../src/textures/photo';
+import { loadPhoto } from '../../../../src/lab/assets/photo';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
 /** A texture described in JSON: the coloured mip chain, a checkerboard, or RGBA8 bytes. */

@@ -1,10 +1,12 @@
 import { DataTexture, FloatType, LinearFilter, LinearMipmapLinearFilter, RepeatWrapping, RGBAFormat, SRGBColorSpace, UnsignedByteType } from 'three';
-import { linearToSRGB } from '../reference/output';
+import { linearToSRGB } from '../../reference/output';
 
 /**
- * Natural photographs for the texture demos: Poly Haven panoramas (CC0 1.0, public
- * domain) as shipped, 512×256, inside the npm package @pmndrs/assets (CC0-1.0). They
- * are bundled as data URIs, so nothing is downloaded at run time.
+ * Natural photographs for the lab's texture demos (and the tests and benchmarks that
+ * reproduce them): Poly Haven panoramas (CC0 1.0, public domain) as shipped, 512×256,
+ * inside the npm package @pmndrs/assets (CC0-1.0, a devDependency: this is a lab asset,
+ * not part of the library). They are bundled as data URIs, so nothing is downloaded at
+ * run time.
  */
 export const PHOTOS = {
   forest: { title: 'Forest (Poly Haven, CC0)', load: () => import('@pmndrs/assets/hdri/forest.exr.js') },
