@@ -194,5 +194,9 @@ export const page: LabPage = {
   description:
     'Stripes, checker, grid, dots and rings that stay anti-aliased magnified and minified: step, blur, fwidth, the exact box average and supersampling, side by side, with the error against the ground truth. Drag to orbit; drag the divider to compare.',
   presets,
+  schemas: [
+    { owner: 'Procedural page', prefix: '', schema: PROCEDURAL_PAGE_SCHEMA },
+    { owner: 'PatternMaterial', prefix: MATERIAL_PREFIX, schema: PATTERN_SCHEMA },
+  ],
   mount,
 };

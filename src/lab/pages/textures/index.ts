@@ -204,5 +204,9 @@ export const page: LabPage = {
   description:
     'Image textures as the lecture explains them: the texture object carries the image, its mip-maps and the sampling parameters; the fragment shader knows how far the next pixel is and picks the level; a bias shifts it. Drag to orbit, drag the divider to compare, drop an image of yours on the view.',
   presets,
+  schemas: [
+    { owner: 'Textures page', prefix: '', schema: TEXTURES_PAGE_SCHEMA },
+    { owner: 'TextureMaterial', prefix: MATERIAL_PREFIX, schema: TEXTURE_SCHEMA },
+  ],
   mount,
 };
