@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation, inverseCutoff, spotScaleOffset, NO_SPOT } from '../../src/reference/lighting/index';
+import { blinnSpecular, distanceAttenuation, hemisphereIrradiance, lambert, phongColor, phongLight, phongSpecular, phongTerms, spotAttenuation, NO_SPOT } from '../../src/reference/lighting/index';
+// The runtime's packing (what the twins' inputs are made from), judged by three's formulas written out here.
+import { BLACK_LIGHT, inverseCutoff, packLights, spotScaleOffset, writeLightTexels } from '../../src/materials/lighting/packLights';
 import { normalize, smoothstep, type Vec3 } from '../../src/reference/vec3';
 
 const n: Vec3 = [0, 0, 1];
@@ -80,7 +82,7 @@ describe('lighting twins', () => {
 
 describe('packed lights', () => {
   it('folded hemisphere lights equal the sum of each light’s mix(ground, sky, 0.5·n·up + 0.5)', async () => {
-    const { packLights, hemisphereAmbient, hemisphereIrradiance } = await import('../../src/reference/lighting/index');
+    const { hemisphereAmbient, hemisphereIrradiance } = await import('../../src/reference/lighting/index');
     const hemis = [
       { direction: normalize([0.2, 1, 0.1]), skyColor: [0.4, 0.5, 0.9] as Vec3, groundColor: [0.3, 0.2, 0.1] as Vec3 },
       { direction: normalize([1, -0.5, 0.3]), skyColor: [0.1, 0.8, 0.2] as Vec3, groundColor: [0, 0, 0.4] as Vec3 },
@@ -98,7 +100,7 @@ describe('packed lights', () => {
   });
 
   it('the black light in row 0 (no lights) adds exactly nothing, whatever the options', async () => {
-    const { BLACK_LIGHT, phongPackedLight } = await import('../../src/reference/lighting/index');
+    const { phongPackedLight } = await import('../../src/reference/lighting/index');
     const sums = { ambient: [0.1, 0.2, 0.3] as Vec3, diffuse: [0.4, 0.5, 0.6] as Vec3, specular: [0.7, 0.8, 0.9] as Vec3 };
     for (const p of [[0, 0, 0], [0.3, -2, -5], [0, 0, 1]] as Vec3[])
       for (const n of [[0, 0, 1], normalize([1, -1, 0.2]), [0, 0, -1]] as Vec3[])
@@ -109,8 +111,7 @@ describe('packed lights', () => {
           }
   });
 
-  it('writeLightTexels writes four texels a light (the last the shadow slot), and the black light when there is none', async () => {
-    const { BLACK_LIGHT, packLights, writeLightTexels } = await import('../../src/reference/lighting/index');
+  it('writeLightTexels writes four texels a light (the last the shadow slot), and the black light when there is none', () => {
     const out = new Float32Array(32).fill(7);
     expect(writeLightTexels([], out, 6)).toBe(0);
     expect(Array.from(out.subarray(0, 16))).toEqual([...BLACK_LIGHT.position, ...BLACK_LIGHT.colorCutoff, ...BLACK_LIGHT.spot, 6, 0, 0, 0]);
@@ -156,7 +157,7 @@ describe('the twins of the probe, the BRDF factors and the light texture', () =>
   });
 
   it('phongLightSlot reads a light from the texels writeLightTexels writes, times its shadow factor', async () => {
-    const { packLights, phongLightSlot, phongPackedLight, writeLightTexels } = await import('../../src/reference/lighting/index');
+    const { phongLightSlot, phongPackedLight } = await import('../../src/reference/lighting/index');
     const { lights } = packLights({ ambient: [0, 0, 0], hemisphere: [], directional: [{ direction: [0, 1, 1], color: [1, 0.5, 0.2], shadowSlot: 1 }], point: [{ position: [1, 2, 3], color: [1, 1, 1], distance: 8, decay: 2 }], spot: [] });
     const texels = new Float32Array(32);
     writeLightTexels(lights, texels, 6);

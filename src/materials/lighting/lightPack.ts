@@ -17,8 +17,9 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { MAX_LIGHTS } from '../../params/lighting';
-import { PACKED_LIGHT_FLOATS, packLights, writeLightTexels, type LightSet } from '../../reference/lighting/packLights';
+import { PACKED_LIGHT_FLOATS } from '../../reference/lighting/sceneLights';
 import type { Vec3 } from '../../reference/vec3';
+import { describeDropped, packLights, writeLightTexels, type LightSet } from './packLights';
 import { NO_SHADOW_SLOT } from './shadowShaders';
 import { assignShadowSlots, createShadowUniforms } from './shadowSlots';
 import { applyFoldedProbes, foldProbes, probeCoefficients } from './probeFold';
@@ -97,13 +98,13 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
       const up = tuple(_a.setFromMatrixPosition(light.matrixWorld).transformDirection(toSpace));
       set.hemisphere.push({ direction: up, skyColor: color, groundColor: rgb((light as HemisphereLight).groundColor, light.intensity) });
     } else if ((light as DirectionalLight).isDirectionalLight) {
-      set.directional.push({ direction: direction(light, (light as DirectionalLight).target), color, shadowSlot });
+      set.directional.push({ direction: direction(light, (light as DirectionalLight).target), color, shadowSlot, name: light.name });
     } else if ((light as SpotLight).isSpotLight) {
       const s = light as SpotLight;
-      set.spot.push({ position: position(s), direction: direction(s, s.target), color, distance: s.distance, decay: s.decay, coneCos: Math.cos(s.angle), penumbraCos: Math.cos(s.angle * (1 - s.penumbra)), shadowSlot });
+      set.spot.push({ position: position(s), direction: direction(s, s.target), color, distance: s.distance, decay: s.decay, coneCos: Math.cos(s.angle), penumbraCos: Math.cos(s.angle * (1 - s.penumbra)), shadowSlot, name: s.name });
     } else if ((light as PointLight).isPointLight) {
       const p = light as PointLight;
-      set.point.push({ position: position(p), color, distance: p.distance, decay: p.decay, shadowSlot });
+      set.point.push({ position: position(p), color, distance: p.distance, decay: p.decay, shadowSlot, name: p.name });
     }
   }
   for (const f of fixed) {
@@ -124,7 +125,7 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet): number {
   const packed = packLights(set);
   if (packed.lights.length > MAX_LIGHTS && !warnedCount) {
     warnedCount = true;
-    console.warn(`shading-lab: ${packed.lights.length} directional/point/spot lights in view; lit materials take at most ${MAX_LIGHTS}, the rest are ignored.`);
+    console.warn(`shading-lab: ${packed.lights.length} directional/point/spot lights in view; lit materials take at most ${MAX_LIGHTS} (directional first, then point, then spot); ignored: ${describeDropped(packed.lights, MAX_LIGHTS)}.`);
   }
   u.slAmbientLight.value.setRGB(...packed.ambient);
   u.slHemisphereGradient.value.fromArray(packed.hemisphereGradient);

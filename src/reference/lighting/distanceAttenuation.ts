@@ -7,6 +7,3 @@ export function distanceAttenuation(d: number, invCutoff: number, decay: number)
   const x = clamp(1 - r * r, 0, 1);
   return falloff * x * x;
 }
-
-/** 1/cutoff as distanceAttenuation takes it: 0 for three's "distance 0 = no cut-off". */
-export const inverseCutoff = (distance: number): number => (distance > 0 ? 1 / distance : 0);

@@ -9,5 +9,4 @@ export * from './brdf';
 export * from './hemisphereAmbient';
 export * from './eyeVector';
 export * from './phongModel';
-export * from './packLights';
 export * from './sceneLights';

@@ -1,9 +1,35 @@
 import { dot, length, scale, sub, type Vec3 } from '../vec3';
 import { distanceAttenuation } from './distanceAttenuation';
 import { hemisphereAmbient } from './hemisphereAmbient';
-import { PACKED_LIGHT_FLOATS, type PackedLight, type PackedLights } from './packLights';
+import type { Mat3 } from './hemisphereAmbient';
 import { phongLight, phongTerms, type LightSums, type PhongOptions, type PhongSurface, type PhongTerms } from './phongModel';
 import { spotAttenuation } from './spotAttenuation';
+
+/**
+ * One directional, point or spot light in the shader's shared form: the texels
+ * slPhongPackedLight takes (src/glsl/lighting/phongPackedLight.glsl states their meaning).
+ * The layout is the GLSL's; the runtime that fills it is src/materials/lighting/packLights.ts.
+ */
+export interface PackedLight {
+  /** xyz position, or unit direction towards a directional light; w decay (≥ 0), or −1 for directional. */
+  position: readonly [number, number, number, number];
+  /** rgb colour × intensity; a 1/cut-off distance (0: none). */
+  colorCutoff: readonly [number, number, number, number];
+  /** xyz spot axis × cone scale; w cone offset ((0, 0, 0, 1) for a light with no cone). */
+  spot: readonly [number, number, number, number];
+  /** The light's shadow slot (runtime data, not maths: see src/materials/lighting/shadowSlots.ts); absent for none. */
+  shadowSlot?: number;
+}
+
+/** Floats per light in slLightData, as slPhongLightSlot fetches them: four RGBA texels (position, colorCutoff, spot, shadow slot). */
+export const PACKED_LIGHT_FLOATS = 16;
+
+/** What slPhongSceneLights (src/glsl/lighting/phongSceneLights.glsl) receives. */
+export interface PackedLights {
+  ambient: Vec3;
+  hemisphereGradient: Mat3;
+  lights: PackedLight[];
+}
 
 /** Twin of slPhongPackedLight (src/glsl/lighting/phongPackedLight.glsl); the shadow factor is 1 (lit). */
 export function phongPackedLight(sums: LightSums, L: PackedLight, p: Vec3, n: Vec3, e: Vec3, shininess: number, o: PhongOptions): LightSums {
@@ -19,7 +45,7 @@ export function phongPackedLight(sums: LightSums, L: PackedLight, p: Vec3, n: Ve
 
 /**
  * Twin of slPhongLightSlot (src/glsl/lighting/phongLightSlot.glsl): light number i of the light
- * texture's floats (four RGBA texels a light, as writeLightTexels writes them) added to the sums.
+ * texture's floats (four RGBA texels a light, as src/materials/lighting/packLights.ts writes them) added to the sums.
  * shadowOf(slot) is the slot's shadow factor (1: no shadow).
  */
 export function phongLightSlot(sums: LightSums, texels: ArrayLike<number>, i: number, p: Vec3, n: Vec3, e: Vec3, shininess: number, o: PhongOptions, shadowOf: (slot: number) => number = () => 1): LightSums {

@@ -6,14 +6,5 @@ export function spotAttenuation(angleCos: number, scale: number, offset: number)
   return t * t * (3 - 2 * t);
 }
 
-/**
- * scale and offset for three's cone smoothstep(coneCos, penumbraCos, ·). A penumbra of 0
- * (equal edges, where GLSL's smoothstep is undefined) becomes a hard edge.
- */
-export function spotScaleOffset(coneCos: number, penumbraCos: number): [number, number] {
-  const scale = 1 / Math.max(penumbraCos - coneCos, 1e-6);
-  return [scale, -coneCos * scale];
-}
-
 /** Parameters that let every direction through: for lights that are not spots. */
 export const NO_SPOT: readonly [number, number] = [0, 1];

@@ -1,15 +1,13 @@
-// The CPU side of the lighting tests: what each pixel should be, from the TypeScript twins
-// of src/glsl/lighting evaluated in world space with analytic geometry. Lights are read
-// straight from the three.js objects here, independently of the material's own uploading.
-import { Color, Vector3, Vector4, type HemisphereLight, type OrthographicCamera, type PointLight, type SpotLight } from 'three';
-import { PHONG_MODEL_SCHEMA } from '../../../src/params/lighting';
-import { validateOptions } from '../../../src/params/schema';
-import { packLights, phongColor, phongSceneLights, type LightSet, type PackedLights, type PhongOptions, type PhongSurface } from '../../../src/reference/lighting/index';
-import { srgbToLinear, toSRGB8 } from '../../../src/reference/output';
-import { add, dot, mul, normalize, scale, sub, type Vec3 } from '../../../src/reference/vec3';
+// The CPU side of the lighting tests: what each pixel should be, evaluated in world space
+// with analytic geometry. It shares no code with the library it judges: the lights are read
+// from three's light objects and shaded by this folder's own model (lightModel.ts), the
+// output encoded by three's transfer functions written out (output.ts).
+import { Vector3, Vector4, type OrthographicCamera } from 'three';
 import { makeCamera, makeGeometry, makeLight, TEXTURE_SIZE, textureData, type LightingSceneSpec } from '../../shared/lightingScene';
+import { fixedLightAsThree, modelLights, modelSurface, shadeModel, type ModelLights } from './lightModel';
+import { decodeSrgb, srgb8 as toSRGB8 } from './output';
+import { add, dot, mul, normalize, scale, sub, type Vec3 } from './vec';
 
-const rgb = (c: Color, k = 1): Vec3 => [c.r * k, c.g * k, c.b * k];
 const v3 = (v: Vector3): Vec3 => [v.x, v.y, v.z];
 
 export interface Reference {
@@ -20,74 +18,11 @@ export interface Reference {
   mask: Uint8Array;
 }
 
-function materialOf(spec: LightingSceneSpec) {
-  const o = validateOptions('reference', PHONG_MODEL_SCHEMA, spec.material, '', true);
-  const surface: PhongSurface = {
-    emissive: rgb(o.emissive as Color),
-    // ambient null: three's convention, c_a is the diffuse colour
-    ambient: rgb((o.ambient ?? o.diffuse) as Color),
-    diffuse: rgb(o.diffuse as Color),
-    specular: rgb(o.specular as Color),
-    shininess: o.shininess as number,
-  };
-  const options: PhongOptions = { specularModel: o.specularModel as PhongOptions['specularModel'], twoSided: o.twoSided as boolean };
-  return { surface, options, fixed: o.fixedLights as unknown as Record<string, unknown>[] };
-}
-
-/** Every visible light of the spec, plus the material's fixed lights, in world space. */
-export function worldLights(spec: LightingSceneSpec): PackedLights {
+/** The spec's lights and the material's fixed lights, as three's light objects, in the model. */
+function sceneModelLights(spec: LightingSceneSpec): ModelLights {
   const camera = makeCamera(spec);
-  const out: LightSet = { ambient: [0, 0, 0], directional: [], point: [], spot: [], hemisphere: [] };
-  for (const s of spec.lights) {
-    if (s.visible === false) continue;
-    const light = makeLight(s);
-    const color = rgb(light.color, light.intensity);
-    const pos = v3(light.position);
-    const target = s.target ?? [0, 0, 0];
-    switch (s.kind) {
-      case 'ambient':
-        out.ambient = add(out.ambient, color);
-        break;
-      case 'hemisphere':
-        out.hemisphere.push({ direction: normalize(pos), skyColor: color, groundColor: rgb((light as HemisphereLight).groundColor, light.intensity) });
-        break;
-      case 'directional':
-        out.directional.push({ direction: normalize(sub(pos, target)), color });
-        break;
-      case 'point': {
-        const p = light as PointLight;
-        out.point.push({ position: pos, color, distance: p.distance, decay: p.decay });
-        break;
-      }
-      case 'spot': {
-        const p = light as SpotLight;
-        out.spot.push({
-          position: pos,
-          direction: normalize(sub(pos, target)),
-          color,
-          distance: p.distance,
-          decay: p.decay,
-          coneCos: Math.cos(p.angle),
-          penumbraCos: Math.cos(p.angle * (1 - p.penumbra)),
-        });
-        break;
-      }
-    }
-  }
-  for (const f of materialOf(spec).fixed) {
-    const color = rgb(f.color as Color, f.intensity as number);
-    const inView = f.frame === 'view';
-    if (f.type === 'directional') {
-      const d = (f.direction as Vector3).clone();
-      if (inView) d.transformDirection(camera.matrixWorld);
-      out.directional.push({ direction: normalize(v3(d)), color });
-    } else {
-      const p = (f.position as Vector3).clone();
-      if (inView) p.applyMatrix4(camera.matrixWorld);
-      out.point.push({ position: v3(p), color, distance: f.distance as number, decay: f.decay as number });
-    }
-  }
-  return packLights(out);
+  const fixed = (spec.material.fixedLights ?? []) as Record<string, unknown>[];
+  return modelLights([...spec.lights.map(makeLight), ...fixed.map((f) => fixedLightAsThree(f, camera))]);
 }
 
 /** Bilinear sample of the test texture (sRGB decoded per texel, as the hardware does), u repeating, v clamped. */
@@ -105,7 +40,7 @@ function sampleTexture(u: number, v: number): Vec3 {
     const ii = ((i % width) + width) % width;
     const jj = Math.min(Math.max(j, 0), height - 1);
     const k = (jj * width + ii) * 4;
-    return [srgbToLinear(data[k] / 255), srgbToLinear(data[k + 1] / 255), srgbToLinear(data[k + 2] / 255)];
+    return [decodeSrgb(data[k] / 255), decodeSrgb(data[k + 1] / 255), decodeSrgb(data[k + 2] / 255)];
   };
   const row = (j: number) => add(scale(texel(x0, j), 1 - fx), scale(texel(x0 + 1, j), fx));
   return add(scale(row(y0), 1 - fy), scale(row(y0 + 1), fy));
@@ -134,13 +69,13 @@ function eyeAt(camera: ReturnType<typeof makeCamera>, p: Vec3): Vec3 {
 
 /** Per-fragment reference: the model at each pixel centre on the analytic surface. */
 export function fragmentReference(spec: LightingSceneSpec): Reference {
-  const { surface, options } = materialOf(spec);
-  const lights = worldLights(spec);
+  const surface = modelSurface(spec.material);
+  const lights = sceneModelLights(spec);
   return surfaceReference(spec, (p, n, e) => {
     let tint: Vec3 = [1, 1, 1];
     if (spec.vertexColors) tint = mul(tint, add([0.5, 0.5, 0.5], scale(p, 0.5)));
     if (spec.texture && spec.geometry.kind === 'sphere') tint = mul(tint, sampleTexture(...sphereUv(p)));
-    return phongColor(phongSceneLights(surface, lights, p, n, e, options), tint);
+    return shadeModel(surface, lights, p, n, e, tint);
   });
 }
 
@@ -187,8 +122,8 @@ function surfaceAt(spec: LightingSceneSpec, { origin, dir }: { origin: Vec3; dir
  * interpolated perspective-correctly across each triangle with a depth test, as the GPU does.
  */
 export function vertexReference(spec: LightingSceneSpec): Reference {
-  const { surface, options } = materialOf(spec);
-  const lights = worldLights(spec);
+  const surface = modelSurface(spec.material);
+  const lights = sceneModelLights(spec);
   const camera = makeCamera(spec);
   const g = makeGeometry(spec);
   const pos = g.getAttribute('position');
@@ -199,10 +134,9 @@ export function vertexReference(spec: LightingSceneSpec): Reference {
   const vertex = Array.from({ length: pos.count }, (_, i) => {
     const p: Vec3 = [pos.getX(i), pos.getY(i), pos.getZ(i)];
     const n = normalize([nor.getX(i), nor.getY(i), nor.getZ(i)]);
-    const terms = phongSceneLights(surface, lights, p, n, eyeAt(camera, p), options);
     const tint: Vec3 = col ? [col.getX(i), col.getY(i), col.getZ(i)] : [1, 1, 1];
     const clip = new Vector4(p[0], p[1], p[2], 1).applyMatrix4(vp);
-    return { color: phongColor(terms, tint), x: ((clip.x / clip.w + 1) / 2) * size, y: ((1 - clip.y / clip.w) / 2) * size, z: clip.z / clip.w, w: clip.w };
+    return { color: shadeModel(surface, lights, p, n, eyeAt(camera, p), tint), x: ((clip.x / clip.w + 1) / 2) * size, y: ((1 - clip.y / clip.w) / 2) * size, z: clip.z / clip.w, w: clip.w };
   });
   const depth = new Float64Array(size * size).fill(Infinity);
   const linear = new Float64Array(size * size * 3);
