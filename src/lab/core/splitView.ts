@@ -1,71 +1,158 @@
-import type { WebGLRenderer } from 'three';
+import { PerspectiveCamera, Vector3, type WebGLRenderer } from 'three';
+import type { DemoLayout } from './page';
+import { describeTurn, turnedCamera } from './secondCamera';
+import { createDivider } from './splitDivider';
+import './view.css';
+
+export interface LayoutOptions {
+  /** The page's camera (or pass it to render): side-by-side and two-cameras set its aspect per half. */
+  camera?: PerspectiveCamera;
+  /** two-cameras: the right half's camera; otherwise the first turned about `target`. */
+  second?: PerspectiveCamera;
+  /** two-cameras: degrees the second viewpoint is turned about the up axis (default 90) and raised (default 0). */
+  azimuth?: number;
+  elevation?: number;
+  /** What the second viewpoint turns about: pass orbit.target (default the origin). */
+  target?: Vector3;
+}
+
+/** Draws one half (or the whole) with the camera it should use. */
+export type Draw = (camera: PerspectiveCamera | undefined) => void;
 
 export interface SplitView {
-  /** Where the divider is, 0..1 of the width. */
+  /** Where the divider is, 0..1 of the width (split layout). */
   fraction: number;
+  readonly layout: DemoLayout;
+  /**
+   * 'split': one picture, the divider between the two renders; 'side-by-side': two half-width
+   * views of one camera; 'two-cameras': the right half from a second viewpoint.
+   */
+  setLayout(layout: DemoLayout, options?: LayoutOptions): void;
   setLabels(left: string, right: string): void;
+  /** Off: nothing is compared — one full view (two-cameras still shows both viewpoints, both drawn by `left`). */
   setEnabled(on: boolean): void;
   /**
-   * Draws the left of the divider with `left` and the right with `right` (scissored halves
-   * of one canvas; each callback renders whatever it likes, e.g. the same scene with another material).
+   * Draws the left part with `left` and the right with `right` (scissored parts of one canvas;
+   * each callback renders whatever it likes, e.g. the same scene with another material). In
+   * two-cameras the page's camera is posed as the second for `right`, and restored after.
    */
-  render(renderer: WebGLRenderer, left: () => void, right: () => void): void;
+  render(renderer: WebGLRenderer, left: Draw, right: Draw, camera?: PerspectiveCamera): void;
   dispose(): void;
 }
 
-/** Two renders compared on one canvas with a draggable divider, as in the lecture's side-by-side slides. */
+function label(side: 'left' | 'right') {
+  const element = document.createElement('div');
+  element.className = `split-label split-label-${side}`;
+  const text = document.createElement('span');
+  const viewpoint = document.createElement('span');
+  viewpoint.className = 'split-label-view';
+  element.append(text, viewpoint);
+  return { element, text, viewpoint };
+}
+
+/** Two renders compared on one canvas, as in the lecture's side-by-side slides: split by a divider, side by side, or from two cameras. */
 export function createSplitView(host: HTMLElement): SplitView {
-  const divider = document.createElement('div');
-  divider.className = 'split-divider';
-  divider.title = 'Drag to compare';
-  const leftLabel = document.createElement('div');
-  leftLabel.className = 'split-label split-label-left';
-  const rightLabel = document.createElement('div');
-  rightLabel.className = 'split-label split-label-right';
-  host.append(divider, leftLabel, rightLabel);
+  const divider = createDivider(host, () => undefined);
+  const gutter = document.createElement('div');
+  gutter.className = 'split-gutter';
+  const left = label('left');
+  const right = label('right');
+  host.append(gutter, left.element, right.element);
   let enabled = true;
+  let layout: DemoLayout = 'split';
+  let options: LayoutOptions = {};
+  let texts: [string, string] = ['', ''];
+  const posed = new PerspectiveCamera();
+  const saved = new PerspectiveCamera();
+  const origin = new Vector3();
+
+  const show = () => {
+    const two = layout === 'two-cameras' || (enabled && layout === 'side-by-side');
+    divider.element.style.display = enabled && layout === 'split' ? '' : 'none';
+    gutter.style.display = two ? '' : 'none';
+    right.element.style.display = enabled || two ? '' : 'none';
+    left.text.textContent = texts[0];
+    right.text.textContent = layout === 'two-cameras' && !enabled ? texts[0] : texts[1];
+    const cams = layout === 'two-cameras';
+    left.viewpoint.textContent = cams ? 'your camera' : '';
+    right.viewpoint.textContent = cams ? (options.second ? 'second camera' : describeTurn(options.azimuth ?? 90, options.elevation ?? 0)) : '';
+    host.dataset.layout = layout;
+  };
+
+  const halves = (renderer: WebGLRenderer, drawLeft: Draw, drawRight: Draw, camera: PerspectiveCamera, w: number, h: number) => {
+    const half = Math.round(w / 2);
+    const aspect = camera.aspect;
+    const part = (x: number, width: number, draw: Draw) => {
+      camera.aspect = width / h;
+      camera.updateProjectionMatrix();
+      renderer.setViewport(x, 0, width, h);
+      renderer.setScissor(x, 0, width, h);
+      draw(camera);
+    };
+    part(0, half, drawLeft);
+    if (layout === 'two-cameras') {
+      saved.copy(camera, false);
+      const second = options.second ?? turnedCamera(camera, options.target ?? origin, options.azimuth ?? 90, options.elevation ?? 0, posed);
+      camera.copy(second, false);
+      part(half, w - half, drawRight);
+      camera.copy(saved, false);
+    } else part(half, w - half, drawRight);
+    camera.aspect = aspect;
+    camera.updateProjectionMatrix();
+  };
+
   const view: SplitView = {
-    fraction: 0.5,
+    get fraction() {
+      return divider.fraction;
+    },
+    set fraction(f: number) {
+      divider.fraction = f;
+    },
+    get layout() {
+      return layout;
+    },
+    setLayout(l, o = {}) {
+      if (!['split', 'side-by-side', 'two-cameras'].includes(l)) throw new RangeError(`layout "${String(l)}" is not one of split, side-by-side, two-cameras`);
+      layout = l;
+      options = o;
+      show();
+    },
     setLabels(l, r) {
-      leftLabel.textContent = l;
-      rightLabel.textContent = r;
+      texts = [l, r];
+      show();
     },
     setEnabled(on) {
       enabled = on;
-      divider.style.display = rightLabel.style.display = on ? '' : 'none';
+      show();
     },
-    render(renderer, left, right) {
+    render(renderer, drawLeft, drawRight, cam) {
       const w = host.clientWidth;
       const h = host.clientHeight;
-      divider.style.left = `${view.fraction * 100}%`;
-      const split = enabled ? Math.round(w * view.fraction) : w;
+      const camera = cam ?? options.camera;
       renderer.setScissorTest(true);
-      renderer.setViewport(0, 0, w, h);
-      renderer.setScissor(0, 0, split, h);
-      left();
-      if (enabled) {
-        renderer.setScissor(split, 0, w - split, h);
-        right();
+      if (layout !== 'split' && camera && (enabled || layout === 'two-cameras')) {
+        halves(renderer, drawLeft, layout === 'two-cameras' && !enabled ? drawLeft : drawRight, camera, w, h);
+      } else {
+        const split = enabled ? Math.round(w * divider.fraction) : w;
+        renderer.setViewport(0, 0, w, h);
+        renderer.setScissor(0, 0, split, h);
+        drawLeft(camera);
+        if (enabled) {
+          renderer.setScissor(split, 0, w - split, h);
+          drawRight(camera);
+        }
       }
       renderer.setScissorTest(false);
+      renderer.setViewport(0, 0, w, h);
     },
     dispose() {
-      divider.remove();
-      leftLabel.remove();
-      rightLabel.remove();
+      divider.dispose();
+      gutter.remove();
+      left.element.remove();
+      right.element.remove();
+      delete host.dataset.layout;
     },
   };
-  let dragging = false;
-  divider.addEventListener('pointerdown', (e) => {
-    dragging = true;
-    divider.setPointerCapture(e.pointerId);
-    e.stopPropagation();
-  });
-  divider.addEventListener('pointermove', (e) => {
-    if (!dragging) return;
-    const rect = host.getBoundingClientRect();
-    view.fraction = Math.min(0.95, Math.max(0.05, (e.clientX - rect.left) / rect.width));
-  });
-  divider.addEventListener('pointerup', () => (dragging = false));
+  show();
   return view;
 }
