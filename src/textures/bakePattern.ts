@@ -1,9 +1,8 @@
 import { DataTexture, LinearFilter, LinearMipmapLinearFilter, RepeatWrapping, RGBAFormat, SRGBColorSpace, UnsignedByteType, type Color } from 'three';
 import { PATTERN_SCHEMA } from '../params/pattern';
 import { OptionError, validateOptions } from '../params/schema';
-import { patternColor, patternCoverage, type PatternName } from '../reference/pattern/coverage';
-import { linearToSRGB } from '../reference/output';
-import type { Vec3 } from '../reference/vec3';
+import type { PatternName } from '../reference/pattern/names';
+import { writePatternTexel } from './patternTexel';
 
 /** A PatternMaterial, or the options one would be built with. */
 export type BakeSource = Record<string, unknown> | { isPatternMaterial: true; getOptions(): Record<string, unknown> };
@@ -18,8 +17,8 @@ export interface BakedLevel {
 /**
  * Each mip level of a size × size texture of the pattern, every texel the exact box
  * average of the pattern over that texel's square of uv (the pattern's own 'box'
- * filter, src/reference/pattern), computed level by level, not downsampled from an
- * aliased image. Colours are mixed in linear RGB and stored sRGB-encoded.
+ * filter; see patternTexel.ts for where that maths lives), computed level by level, not
+ * downsampled from an aliased image. Colours are mixed in linear RGB and stored sRGB-encoded.
  */
 export function bakePatternLevels(source: BakeSource, size: number): BakedLevel[] {
   if (!Number.isInteger(size) || size < 1 || size > 4096 || (size & (size - 1)) !== 0) {
@@ -27,22 +26,11 @@ export function bakePatternLevels(source: BakeSource, size: number): BakedLevel[
   }
   const raw = 'isPatternMaterial' in source && source.isPatternMaterial ? (source as { getOptions(): Record<string, unknown> }).getOptions() : (source as Record<string, unknown>);
   const o = validateOptions('bakePattern', PATTERN_SCHEMA, raw, '', true);
-  const params = { pattern: o.pattern as PatternName, antialias: 'box' as const, frequency: o.frequency as number, width: o.width as number, blur: 0, samples: 1 };
-  const c1 = (o.color1 as Color).toArray() as unknown as Vec3;
-  const c2 = (o.color2 as Color).toArray() as unknown as Vec3;
+  const colors = { pattern: o.pattern as PatternName, frequency: o.frequency as number, width: o.width as number, color1: o.color1 as Color, color2: o.color2 as Color };
   const levels: BakedLevel[] = [];
   for (let n = size; n >= 1; n >>= 1) {
-    const ts = 1 / n; // one texel of this level, in uv
     const data = new Uint8Array(n * n * 4);
-    for (let j = 0; j < n; j++) {
-      for (let i = 0; i < n; i++) {
-        const cov = patternCoverage(params, [(i + 0.5) * ts, (j + 0.5) * ts], [ts, 0], [0, ts]);
-        const c = patternColor(c1, c2, cov);
-        const k = (j * n + i) * 4;
-        for (let ch = 0; ch < 3; ch++) data[k + ch] = Math.round(Math.min(Math.max(linearToSRGB(c[ch]), 0), 1) * 255);
-        data[k + 3] = 255;
-      }
-    }
+    for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) writePatternTexel(colors, n, i, j, data, (j * n + i) * 4);
     levels.push({ width: n, height: n, data });
   }
   return levels;

@@ -5,7 +5,7 @@
 import { Vector3, Vector4, type OrthographicCamera } from 'three';
 import { makeCamera, makeGeometry, makeLight, TEXTURE_SIZE, textureData, type LightingSceneSpec } from '../../shared/lightingScene';
 import { fixedLightAsThree, modelLights, modelSurface, shadeModel, type ModelLights } from './lightModel';
-import { decodeSrgb, srgb8 as toSRGB8 } from './output';
+import { decodeSrgb, srgb8 as toSRGB8 } from '../../shared/srgb';
 import { add, dot, mul, normalize, scale, sub, type Vec3 } from './vec';
 
 const v3 = (v: Vector3): Vec3 => [v.x, v.y, v.z];
