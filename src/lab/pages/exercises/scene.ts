@@ -1,0 +1,49 @@
+import { BufferAttribute, Color, PerspectiveCamera, PlaneGeometry, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Texture } from 'three';
+import { checkerboardTexture, uvGridTexture } from '../../../index';
+import type { ExerciseView, GeometryName, TextureName } from './types';
+
+// The exercises' probes. The knot has few segments around its tube on purpose: a normal
+// that is not renormalised after interpolation shows between them.
+
+function colouredKnot(): BufferGeometry {
+  const g = new TorusKnotGeometry(0.8, 0.28, 128, 12);
+  const p = g.getAttribute('position');
+  const colours = new Float32Array(p.count * 3);
+  const c = new Color();
+  for (let i = 0; i < p.count; i++) {
+    // hue by the angle around the knot's axis (linear RGB, as the shaders read it)
+    c.setHSL((Math.atan2(p.getY(i), p.getX(i)) / (2 * Math.PI) + 1) % 1, 0.75, 0.5);
+    colours.set([c.r, c.g, c.b], 3 * i);
+  }
+  g.setAttribute('color', new BufferAttribute(colours, 3));
+  return g;
+}
+
+export function createGeometry(name: GeometryName): BufferGeometry {
+  switch (name) {
+    case 'knot':
+      return new TorusKnotGeometry(0.8, 0.28, 128, 12);
+    case 'colouredKnot':
+      return colouredKnot();
+    case 'bowl':
+      // an open cap, its opening turned towards the front camera: both faces show
+      return new SphereGeometry(1.1, 48, 24, 0, 2 * Math.PI, 0, 0.62 * Math.PI).rotateX(-1.2);
+    case 'coarseSphere':
+      return new SphereGeometry(1, 14, 9);
+    case 'plane':
+      return new PlaneGeometry(2, 2);
+  }
+}
+
+export function createCamera(view: ExerciseView): PerspectiveCamera {
+  const camera = new PerspectiveCamera(40, 1, 0.1, 50);
+  camera.position.set(...view.camera);
+  camera.lookAt(0, 0, 0);
+  camera.updateMatrixWorld();
+  return camera;
+}
+
+/** The textures exercises name, made once per page. */
+export function createTextures(): Record<TextureName, Texture> {
+  return { uvGrid: uvGridTexture(256), checker: checkerboardTexture({ size: 256, checks: 8 }) };
+}
