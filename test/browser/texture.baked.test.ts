@@ -1,10 +1,11 @@
-// bakePattern on the GPU: the coarsest level shows the pattern's mean colour, level 0
-// the pattern itself (each texel its exact box average), as the pattern twins say.
+// bakePattern on the GPU, level by level, against an oracle that shares no code with it: the
+// point-sampled patterns written out in test/shared/patternSupersample.ts, averaged over each
+// texel's square by brute-force supersampling, in sRGB bytes by three's transfer function
+// written out (test/shared/srgb.ts). Each level is drawn one texel a pixel (nearest, explicit LOD).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Color } from 'three';
-import { patternColor, patternCoverage, patternMean, patternPoint, type PatternName } from '../../src/reference/pattern/coverage';
-import { linearToSRGB, toSRGB8 } from '../../src/reference/output';
-import type { Vec3 } from '../../src/reference/vec3';
+import { supersampledCoverage, type PatternKind } from '../shared/patternSupersample';
+import { srgbByte } from '../shared/srgb';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
 
 let h: HarnessPage;
@@ -15,43 +16,40 @@ afterAll(async () => h?.close());
 
 const color1 = '#f2b233';
 const color2 = '#1f3a66';
-const lin = (c: string) => new Color(c).toArray() as unknown as Vec3;
+const c1 = new Color(color1);
+const c2 = new Color(color2);
 const SIZE = 64;
+const F = 8;
+const W = 0.35;
+// The baked byte is within 1 of the oracle's (two roundings); the sRGB texel's decode and the
+// canvas's encode give it back exactly (measured worst: 1/255 in 6 of the 16 cases, 0 in the rest).
+const WORST = 1;
+
+const expectedBytes = (coverage: number): number[] => [c2.r + (c1.r - c2.r) * coverage, c2.g + (c1.g - c2.g) * coverage, c2.b + (c1.b - c2.b) * coverage].map(srgbByte);
 
 describe('a baked pattern on the GPU', () => {
-  for (const pattern of ['stripes', 'checker', 'grid', 'dots'] as PatternName[]) {
-    const options = { pattern, color1, color2, frequency: 8, width: 0.35 };
-
-    it(`${pattern}: the coarsest level is the pattern's mean colour within 1/255`, async () => {
-      const p = decodePixels(await h.call<EncodedPixels>('textureBakedQuad', { width: 8, height: 8, pattern: options, size: SIZE, level: Math.log2(SIZE) }));
-      const mean = toSRGB8(patternColor(lin(color1), lin(color2), patternMean(pattern, 0.35)));
-      let err = 0;
-      for (let k = 0; k < 64; k++) for (let c = 0; c < 3; c++) err = Math.max(err, Math.abs(p.data[k * 4 + c] - mean[c]));
-      expect(err).toBeLessThanOrEqual(1);
-    });
-
-    it(`${pattern}: level 0 matches the analytic pattern, texel for texel`, async () => {
-      const p = decodePixels(await h.call<EncodedPixels>('textureBakedQuad', { width: SIZE, height: SIZE, pattern: options, size: SIZE, level: 0 }));
-      const params = { pattern, antialias: 'box' as const, frequency: 8, width: 0.35, blur: 0, samples: 1 };
-      const ts = 1 / SIZE;
-      let err = 0;
-      let solid = 0;
-      for (let row = 0; row < SIZE; row++) {
-        for (let x = 0; x < SIZE; x++) {
-          const y = SIZE - 1 - row;
-          const uv: [number, number] = [(x + 0.5) * ts, (y + 0.5) * ts];
-          const cov = patternCoverage(params, uv, [ts, 0], [0, ts]);
-          const expected = patternColor(lin(color1), lin(color2), cov).map((v) => linearToSRGB(v) * 255);
-          for (let c = 0; c < 3; c++) err = Math.max(err, Math.abs(p.data[(row * SIZE + x) * 4 + c] - expected[c]));
-          // Away from edges the texel is the point-sampled pattern itself.
-          if (cov === 0 || cov === 1) {
-            solid++;
-            expect(cov).toBe(patternPoint(pattern, uv, 8, 0.35));
+  for (const pattern of ['stripes', 'checker', 'grid', 'dots'] as PatternKind[]) {
+    for (const level of [0, 2, 4, 6]) {
+      const n = SIZE >> level;
+      it(`${pattern}, level ${level} (${n}×${n}): every texel its square's average, worst within ${WORST}/255`, async () => {
+        const p = decodePixels(await h.call<EncodedPixels>('textureBakedQuad', { width: n, height: n, pattern: { pattern, color1, color2, frequency: F, width: W }, size: SIZE, level }));
+        let worst = 0;
+        let lo = 255;
+        let hi = 0;
+        for (let row = 0; row < n; row++) {
+          for (let x = 0; x < n; x++) {
+            const y = n - 1 - row; // pixel rows run down, v up
+            const want = expectedBytes(supersampledCoverage(pattern, F, W, x / n, y / n, 1 / n, 1024 * Math.max(1, F / n)));
+            want.forEach((b, c) => {
+              worst = Math.max(worst, Math.abs(p.data[(row * n + x) * 4 + c] - b));
+              lo = Math.min(lo, b);
+              hi = Math.max(hi, b);
+            });
           }
         }
-      }
-      expect(solid).toBeGreaterThan(SIZE * SIZE * 0.2);
-      expect(err).toBeLessThanOrEqual(1);
-    });
+        if (level === 0) expect(hi - lo, 'level 0 shows the pattern, not a flat colour').toBeGreaterThan(150);
+        expect(worst, 'worst texel, /255').toBeLessThanOrEqual(WORST);
+      });
+    }
   }
 });
