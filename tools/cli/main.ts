@@ -1,96 +1,93 @@
-// shading-lab — the command line: render a lab page to PNG with options from the same
+// shading-lab — the command line: render any lab page to PNG with options from the same
 // schemas as the lab's controls and URL, list those options, serve the lab, run benchmarks.
-//   npm run cli -- render lighting --m.shininess 80 --m.specularModel phong --out sphere.png
-//   npm run cli -- options lighting
+//   npm run cli -- render procedural --m.pattern checker --out checker.png
+//   npm run cli -- render lighting --demo gouraud --m.shininess 80
+//   npm run cli -- options textures
 import { spawn } from 'node:child_process';
-import { readdirSync } from 'node:fs';
-import { join } from 'node:path';
+import { writeFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
-import { findChromium, LAUNCH_ARGS } from '../../scripts/chromium.mjs';
-import { REPO_ROOT, startViteServer } from '../browser/server';
+import { LabViewError, renderLabView } from '../browser/labView';
+import { REPO_ROOT, startBrowserServer, startViteServer } from '../browser/server';
 import type { LabPage } from '../../src/lab/core/page';
-import { describeOptions, flagsToQuery } from './flags';
+import { describeDemos, describeOptions } from './flags';
+import { renderRequest } from './renderRequest';
 
-const USAGE = `usage: shading-lab <command>
-  render <page> [--option value …] [--out file.png] [--width 1280] [--height 800]
-                        render a lab page (its demo state from the flags) to a PNG
-  options [page]        list every page's options (the flags of render)
+const USAGE = `usage: npm run cli -- <command>
+  render <page> [--demo id] [--option value …] [--out file.png] [--width 1280] [--height 800]
+                        render a lab page's view to a PNG: the demo's state, then the flags over it
+  options [page]        list a page's options (the flags of render) and demos; every page without one
   serve                 serve the lab (same as npm start)
   bench [name …]        run benchmarks (same as npm run bench)`;
 
-function fail(message: string, code = 2): never {
-  console.error(message);
-  process.exit(code);
+/** A failure the user can fix: printed without a stack, exit code 2 (bad input) or 1 (could not render). */
+class CliError extends Error {
+  constructor(
+    message: string,
+    readonly code = 2,
+  ) {
+    super(message);
+  }
 }
 
 function run(cmd: string, args: string[]): Promise<number> {
   return new Promise((resolve) => spawn(cmd, args, { stdio: 'inherit', cwd: REPO_ROOT }).on('exit', (c) => resolve(c ?? 1)));
 }
 
-/** The pages, loaded through Vite (their materials import GLSL files, which plain Node cannot). */
-async function loadPages(server: Awaited<ReturnType<typeof startViteServer>>['server']): Promise<LabPage[]> {
-  const dirs = readdirSync(join(REPO_ROOT, 'src/lab/pages'));
-  const pages: LabPage[] = [];
-  for (const d of dirs) {
-    const mod = (await server.ssrLoadModule(`/src/lab/pages/${d}/index.ts`)) as { page?: LabPage };
-    if (mod.page) pages.push(mod.page);
-  }
-  return pages.sort((a, b) => a.order - b.order);
+function pageById(pages: LabPage[], id: string | undefined, command: string): LabPage {
+  const page = pages.find((p) => p.id === id);
+  if (!page) throw new CliError(`${command}: unknown page ${JSON.stringify(id ?? '')}; pages: ${pages.map((p) => p.id).join(', ')}`);
+  return page;
 }
 
-/** Takes out the render command's own flags, leaving the page's. */
-function ownFlags(args: string[]) {
-  const own: Record<string, string> = { out: 'shading-lab.png', width: '1280', height: '800' };
-  const rest: string[] = [];
-  for (let i = 0; i < args.length; i++) {
-    const m = /^--(out|width|height)(?:=(.*))?$/.exec(args[i]);
-    if (!m) rest.push(args[i]);
-    else own[m[1]] = m[2] ?? args[++i] ?? '';
-  }
-  for (const k of ['width', 'height']) if (!/^\d+$/.test(own[k]) || Number(own[k]) < 64 || Number(own[k]) > 4096) fail(`--${k} must be a whole number of pixels from 64 to 4096; got ${JSON.stringify(own[k])}`);
-  return { own, rest };
+function printOptions(pages: LabPage[], id: string | undefined): void {
+  const chosen = id === undefined ? pages : [pageById(pages, id, 'options')];
+  const text = chosen.map((p) => [`${p.id} — ${p.title}`, ...describeOptions(p.schemas ?? []), ...describeDemos(p.presets ?? [])].join('\n'));
+  console.log(text.join('\n\n'));
 }
 
-async function main(argv: string[]): Promise<void> {
-  const [command, ...args] = argv;
-  if (command === 'serve') process.exit(await run('npx', ['vite', '--config', 'vite.lab.config.ts']));
-  if (command === 'bench') process.exit(await run('npx', ['tsx', 'bench/run.ts', ...args]));
-  if (command !== 'render' && command !== 'options') fail(USAGE, command === undefined || command === '--help' ? 0 : 2);
-
-  const { server, url } = await startViteServer();
+async function render(pages: LabPage[], baseURL: string, args: string[]): Promise<void> {
+  const [id, ...rest] = args;
+  const page = pageById(pages, id, 'render');
+  const { request, errors } = renderRequest(page, rest);
+  if (!request) throw new CliError(errors.map((e) => (e.startsWith('render') ? e : `render ${page.id}: ${e}`)).join('\n'));
+  const server = await startBrowserServer();
   try {
-    const pages = await loadPages(server);
-    const ids = pages.map((p) => p.id).join(', ');
-    if (command === 'options') {
-      for (const p of pages.filter((p) => !args[0] || p.id === args[0])) console.log([`${p.id} — ${p.title}`, ...describeOptions(p.schemas ?? [])].join('\n'));
-      return;
-    }
-    const [id, ...rest] = args;
-    const page = pages.find((p) => p.id === id);
-    if (!page) fail(`render: unknown page ${JSON.stringify(id ?? '')}; pages: ${ids}`);
-    const { own, rest: pageArgs } = ownFlags(rest);
-    const { query, errors } = flagsToQuery(pageArgs, page.schemas ?? []);
-    if (errors.length) fail(errors.map((e) => `render ${page.id}: ${e}`).join('\n'));
-    const executablePath = findChromium();
-    if (!executablePath) fail('render needs Chromium: apt-get install chromium, or set CHROME_PATH', 1);
-    const browser = await chromium.launch({ executablePath, args: LAUNCH_ARGS, headless: true });
-    try {
-      const tab = await browser.newPage({ viewport: { width: Number(own.width), height: Number(own.height) } });
-      const pageErrors: string[] = [];
-      tab.on('pageerror', (e) => pageErrors.push(e.message));
-      await tab.goto(`${url}/src/lab/index.html#/${page.id}?${query}`);
-      await tab.waitForSelector('.lab-viewport canvas');
-      await tab.waitForTimeout(1500);
-      const status = (await tab.locator('.lab-status').textContent())?.trim();
-      if (pageErrors.length || status) fail(`render ${page.id}: ${[...pageErrors, status].filter(Boolean).join('; ')}`, 1);
-      await tab.locator('.lab-viewport').screenshot({ path: own.out });
-      console.log(`wrote ${own.out}`);
-    } finally {
-      await browser.close();
-    }
+    const browser = await chromium.connect(server.wsEndpoint());
+    const png = await renderLabView(browser, { baseURL, pageId: page.id, query: request.query, width: request.width, height: request.height }).catch((e: unknown) => {
+      throw e instanceof LabViewError ? new CliError(`render ${page.id}: ${e.message}`, 1) : e;
+    });
+    writeFileSync(request.out, png);
+    console.log(`wrote ${request.out} (${request.width}×${request.height}, #/${page.id}?${request.query})`);
   } finally {
     await server.close();
   }
 }
 
-await main(process.argv.slice(2));
+async function main(argv: string[]): Promise<number> {
+  const [command, ...args] = argv;
+  if (command === 'serve') return run('npx', ['vite', '--config', 'vite.lab.config.ts']);
+  if (command === 'bench') return run('npx', ['tsx', 'bench/run.ts', ...args]);
+  if (command !== 'render' && command !== 'options') {
+    const help = command === undefined || command === '--help' || command === 'help';
+    (help ? console.log : console.error)(USAGE);
+    return help ? 0 : 2;
+  }
+  const { server, url } = await startViteServer();
+  try {
+    // The pages load through Vite (they import GLSL and CSS), discovered as the lab discovers them.
+    const { labPages } = (await server.ssrLoadModule('/tools/cli/labPages.ts')) as typeof import('./labPages');
+    if (command === 'options') printOptions(labPages, args[0]);
+    else await render(labPages, url, args);
+    return 0;
+  } finally {
+    await server.close();
+  }
+}
+
+try {
+  process.exitCode = await main(process.argv.slice(2));
+} catch (e) {
+  if (!(e instanceof CliError)) throw e;
+  console.error(e.message);
+  process.exitCode = e.code;
+}
