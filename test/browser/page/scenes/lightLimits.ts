@@ -1,4 +1,4 @@
-import { Mesh, PerspectiveCamera, PointLight, RectAreaLight, Scene, SphereGeometry, type Light } from 'three';
+import { DirectionalLight, Mesh, PerspectiveCamera, PointLight, RectAreaLight, Scene, SphereGeometry, SpotLight, type Light } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 
@@ -27,7 +27,7 @@ function sphereScene(lights: Light[]) {
 function pointLights(n: number, extra: number): Light[] {
   return Array.from({ length: n + extra }, (_, i) => {
     const a = (i / (n + extra)) * Math.PI * 2;
-    const l = i < n ? new PointLight(0xffffff, 0.05, 0, 0) : new PointLight(0xff0000, 50, 0, 0);
+    const l = i < n ? new PointLight(0xffffff, 0.05, 0, 0) : Object.assign(new PointLight(0xff0000, 50, 0, 0), { name: `red ${i - n}` });
     l.position.set(3 * Math.cos(a), 1.5 * Math.sin(3 * a), 3 * Math.sin(a) + 1);
     return l;
   });
@@ -44,6 +44,36 @@ export function renderLightsPastTheLimit(args: { kept: number; extra: number }) 
   };
   const all = pointLights(args.kept, args.extra);
   return { within: draw(all.slice(0, args.kept)), past: draw(all), pastAgain: draw(pointLights(args.kept, args.extra)) };
+}
+
+/**
+ * MAX_LIGHTS + 1 lights of every kind, the scene listing the spot light first: a red spot,
+ * `kept` − 1 dim point lights, a green directional light. The pictures with all of them,
+ * without the spot, and without the directional light; with the warnings of the first.
+ */
+export function renderKindsPastTheLimit(args: { kept: number }) {
+  const r = renderer(96, 96);
+  const make = (): { spot: Light; points: Light[]; directional: Light } => {
+    const spot = Object.assign(new SpotLight(0xff0000, 80, 0, 0.8, 0, 0), { name: 'red spot' });
+    spot.position.set(0, 0, 4);
+    const directional = new DirectionalLight(0x00ff00, 1.5);
+    directional.position.set(1, 1, 2);
+    return { spot, points: pointLights(args.kept - 1, 0), directional };
+  };
+  const draw = (lights: Light[]) => {
+    const { scene, camera, material } = sphereScene(lights);
+    const out = warningsOf(() => renderPixels(r, scene, camera));
+    material.dispose();
+    return out;
+  };
+  const all = make();
+  const noSpot = make();
+  const noDirectional = make();
+  return {
+    all: draw([all.spot, ...all.points, all.directional]),
+    withoutSpot: draw([...noSpot.points, noSpot.directional]),
+    withoutDirectional: draw([noDirectional.spot, ...noDirectional.points]),
+  };
 }
 
 /** A sphere with and without a RectAreaLight (not supported): the pictures and the warnings. */
