@@ -96,7 +96,7 @@ export function createCodeEditor(parent: HTMLElement, opts: CodeEditorOptions): 
     return { from, to: Math.max(line.to, from), severity: d.severity, message: d.message };
   };
 
-  return {
+  const editor: CodeEditor = {
     view,
     getValue: () => view.state.doc.toString(),
     setValue(s) {
@@ -122,4 +122,10 @@ export function createCodeEditor(parent: HTMLElement, opts: CodeEditorOptions): 
     focus: () => view.focus(),
     destroy: () => view.destroy(),
   };
+  // Tools and tests reach the editor from its DOM (`.lab-code-editor`), as a user reaches it from the page.
+  Object.defineProperty(view.dom, 'labCodeEditor', { value: editor });
+  return editor;
 }
+
+/** The editor whose root element is `el` (`.lab-code-editor`), for tools and tests; undefined if none. */
+export const codeEditorOf = (el: Element): CodeEditor | undefined => (el as Element & { labCodeEditor?: CodeEditor }).labCodeEditor;
