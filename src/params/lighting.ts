@@ -2,19 +2,20 @@ import type { Schema } from './schema';
 
 /** One light owned by a material rather than the scene (the lecture's `const vec3 lightDir`). */
 export const FIXED_LIGHT_SCHEMA = {
-  type: { type: 'enum', values: ['directional', 'point'], default: 'directional', doc: 'Directional (from a direction) or point (from a position).' },
+  type: { type: 'enum', values: ['directional', 'point'], default: 'directional', label: 'light type', doc: 'Directional (from a direction) or point (from a position).' },
   frame: {
     type: 'enum',
+    label: 'coordinates',
     values: ['view', 'world'],
     default: 'view',
     doc: "Coordinates the light is given in: 'view' moves with the camera, 'world' stays put in the scene.",
   },
-  direction: { type: 'vector3', default: [0, 0, 1], doc: 'Directional: the direction towards the light (normalised for you).' },
-  position: { type: 'vector3', default: [0, 0, 5], doc: 'Point: the light position.' },
-  color: { type: 'color', default: '#ffffff', doc: 'Light colour.' },
-  intensity: { type: 'number', default: 1, min: 0, ui: { min: 0, max: 4, step: 0.01 }, doc: 'Multiplies the colour.' },
-  distance: { type: 'number', default: 0, min: 0, doc: 'Point: cut-off distance (0 = none), as three.js PointLight.distance.' },
-  decay: { type: 'number', default: 2, min: 0, ui: { min: 0, max: 3, step: 0.01 }, doc: 'Point: falloff exponent, as three.js PointLight.decay.' },
+  direction: { type: 'vector3', default: [0, 0, 1], label: 'direction to the light', symbol: 'l', doc: 'Directional: the direction towards the light (normalised for you).' },
+  position: { type: 'vector3', default: [0, 0, 5], label: 'light position', doc: 'Point: the light position.' },
+  color: { type: 'color', default: '#ffffff', label: 'light colour', symbol: 'c_light', doc: 'Light colour.' },
+  intensity: { type: 'number', default: 1, min: 0, ui: { min: 0, max: 4, step: 0.01 }, label: 'intensity', doc: 'Multiplies the colour.' },
+  distance: { type: 'number', default: 0, min: 0, label: 'cut-off distance', doc: 'Point: cut-off distance (0 = none), as three.js PointLight.distance.' },
+  decay: { type: 'number', default: 2, min: 0, ui: { min: 0, max: 3, step: 0.01 }, label: 'decay', doc: 'Point: falloff exponent, as three.js PointLight.decay.' },
 } as const satisfies Schema;
 
 /**
@@ -33,23 +34,27 @@ export const SHADOW_BUDGET = { directionalAndSpot: 4, point: 2 } as const;
 
 /** The classic local lighting model's options, shared by every lit material. */
 export const LIGHTING_SCHEMA = {
-  emissive: { type: 'color', default: '#000000', group: 'Material', doc: 'c_e: light the surface gives off.' },
+  emissive: { type: 'color', default: '#000000', group: 'Material', label: 'emissive colour', symbol: 'c_e', doc: 'c_e: light the surface gives off.' },
   ambient: {
     type: 'color',
     default: null,
     nullable: true,
     program: true,
     group: 'Material',
+    label: 'ambient colour',
+    symbol: 'c_a',
     doc: "c_a: the material's ambient reflectance. null (the default) means the diffuse colour, as three.js's materials have it; a colour makes it the material's own.",
   },
-  diffuse: { type: 'color', default: '#ffffff', group: 'Material', doc: 'c_d: diffuse reflectance (three.js calls it `color`; both names work).' },
-  specular: { type: 'color', default: '#111111', group: 'Material', doc: 'c_s: specular reflectance.' },
+  diffuse: { type: 'color', default: '#ffffff', group: 'Material', label: 'diffuse colour', symbol: 'c_d', doc: 'c_d: diffuse reflectance (three.js calls it `color`; both names work).' },
+  specular: { type: 'color', default: '#111111', group: 'Material', label: 'specular colour', symbol: 'c_s', doc: 'c_s: specular reflectance.' },
   shininess: {
     type: 'number',
     default: 30,
     min: 0,
     ui: { min: 0, max: 256, step: 0.5 },
     group: 'Material',
+    label: 'shininess',
+    symbol: 'p',
     doc: 'p: the specular exponent; higher is a smaller, sharper highlight.',
   },
   brdf: {
@@ -58,6 +63,7 @@ export const LIGHTING_SCHEMA = {
     default: 'classic',
     program: true,
     group: 'Model',
+    label: 'reflection model (BRDF)',
     doc: "'classic': the lecture's model, no 1/π (c_light × max(n·l,0) × c_d, and s × c_light × c_s); 'three': MeshPhongMaterial's exact maths (Lambert with 1/π, normalised Blinn-Phong with Schlick Fresnel), so objects of both materials look alike in one scene.",
   },
   specularModel: {
@@ -66,6 +72,7 @@ export const LIGHTING_SCHEMA = {
     default: 'blinn',
     program: true,
     group: 'Model',
+    label: 'specular model',
     doc: "'blinn': (n·h)^p with the half vector; 'phong': (e·r)^p with the reflection vector.",
   },
   shading: {
@@ -74,6 +81,7 @@ export const LIGHTING_SCHEMA = {
     default: 'fragment',
     program: true,
     group: 'Model',
+    label: 'shading (where lit)',
     doc: "'fragment': the model per pixel; 'vertex': per vertex, colour interpolated (Gouraud).",
   },
   space: {
@@ -82,6 +90,7 @@ export const LIGHTING_SCHEMA = {
     default: 'view',
     program: true,
     group: 'Model',
+    label: 'lighting coordinates',
     doc: 'Coordinate system the lighting is computed in; both give the same image.',
   },
   twoSided: {
@@ -89,6 +98,7 @@ export const LIGHTING_SCHEMA = {
     default: false,
     program: true,
     group: 'Model',
+    label: 'two-sided lighting |n·l|',
     doc: "The lecture's two-sided lighting: |n·l|, the normal turned towards each light. Setting it sets side to DoubleSide (three's side alone flips the normal of back faces instead).",
   },
   lightLoop: {
@@ -97,6 +107,7 @@ export const LIGHTING_SCHEMA = {
     default: 'uniform',
     program: true,
     group: 'Model',
+    label: 'light loop',
     doc: "'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).",
   },
   fixedLights: {
@@ -105,6 +116,7 @@ export const LIGHTING_SCHEMA = {
     max: 8,
     default: [],
     group: 'Lights',
+    label: 'fixed lights',
     doc: "Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.",
   },
 } as const satisfies Schema;
@@ -116,6 +128,7 @@ export const PHONG_MODEL_SCHEMA = {
     default: false,
     program: true,
     group: 'Colour source',
+    label: 'vertex colours',
     doc: "Multiply c_d and c_a by the geometry's colour attribute.",
   },
   map: {
@@ -123,6 +136,7 @@ export const PHONG_MODEL_SCHEMA = {
     default: null,
     program: true,
     group: 'Colour source',
+    label: 'colour map',
     doc: 'A texture that multiplies c_d and c_a (sRGB textures are decoded as three decodes colour maps).',
   },
 } as const satisfies Schema;

@@ -10,10 +10,11 @@ export const PATTERN_SCHEMA = {
     default: 'stripes',
     program: true,
     group: 'Pattern',
+    label: 'pattern',
     doc: "stripes: color1 where fract(u·f) < width (the lecture's); checker; grid lines; dots (discs); rings around uv (½, ½).",
   },
-  color1: { type: 'color', default: '#f2b233', group: 'Pattern', doc: 'Colour of the stripes, lines, dots, rings and even checker squares.' },
-  color2: { type: 'color', default: '#1f3a66', group: 'Pattern', doc: 'Background colour.' },
+  color1: { type: 'color', default: '#f2b233', group: 'Pattern', label: 'stripe colour', symbol: 'c_1', doc: 'Colour of the stripes, lines, dots, rings and even checker squares.' },
+  color2: { type: 'color', default: '#1f3a66', group: 'Pattern', label: 'background colour', symbol: 'c_2', doc: 'Background colour.' },
   frequency: {
     type: 'number',
     default: 10,
@@ -21,6 +22,8 @@ export const PATTERN_SCHEMA = {
     exclusiveMin: true,
     ui: { min: 1, max: 200, step: 0.5 },
     group: 'Pattern',
+    label: 'frequency',
+    symbol: 'f',
     doc: 'Periods per unit of uv (> 0).',
   },
   width: {
@@ -30,6 +33,8 @@ export const PATTERN_SCHEMA = {
     max: 1,
     ui: { min: 0, max: 1, step: 0.01 },
     group: 'Pattern',
+    label: 'stripe width',
+    symbol: 'sw',
     doc: 'Fraction of each period in color1 (dots: the disc diameter; checker ignores it).',
   },
   antialias: {
@@ -38,6 +43,7 @@ export const PATTERN_SCHEMA = {
     default: 'box',
     program: true,
     group: 'Anti-aliasing',
+    label: 'anti-aliasing',
     doc: "'none': step; 'blur': smoothstep of fixed width; 'fwidth': one pixel wide from derivatives; 'box': exact footprint average; 'supersample': N×N samples.",
   },
   blur: {
@@ -47,6 +53,8 @@ export const PATTERN_SCHEMA = {
     max: 0.5,
     ui: { min: 0, max: 0.5, step: 0.005 },
     group: 'Anti-aliasing',
+    label: 'blur half-width',
+    symbol: 'blur',
     doc: "'blur': half-width of each edge's smoothstep, in fractions of a period (both edges).",
   },
   samples: {
@@ -57,6 +65,8 @@ export const PATTERN_SCHEMA = {
     integer: true,
     ui: { min: 1, max: 8, step: 1 },
     group: 'Anti-aliasing',
+    label: 'samples per axis',
+    symbol: 'N',
     doc: "'supersample': N×N samples over the pixel footprint.",
   },
   lit: {
@@ -64,6 +74,7 @@ export const PATTERN_SCHEMA = {
     default: false,
     program: true,
     group: 'Pattern',
+    label: 'lit by the model',
     doc: 'Use the filtered pattern as the diffuse (and ambient) colour of the lighting model.',
   },
   ...LIGHTING_SCHEMA,

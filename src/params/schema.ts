@@ -19,6 +19,10 @@ export type ParamSpec =
 
 interface BaseSpec {
   doc: string;
+  /** The lab's label, in the lecture's words ('diffuse colour'); absent: a readable form of the name. */
+  label?: string;
+  /** The lecture's symbol, subscripts after '_' ('c_d', 'p', 'l_a'); shown after the label. */
+  symbol?: string;
   program?: boolean;
   /** Lab grouping; options without one go under the material's name. */
   group?: string;

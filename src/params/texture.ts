@@ -15,6 +15,7 @@ export const TEXTURE_SAMPLER_SCHEMA = {
     values: ['map', 'nearest', 'linear'],
     default: 'map',
     group: 'Sampler',
+    label: 'magnification filter',
     doc: "Magnification (a texel covers several pixels): 'nearest' shows the texels as squares, 'linear' blends the 4 nearest. 'map': the map's own setting.",
   },
   minFilter: {
@@ -22,6 +23,7 @@ export const TEXTURE_SAMPLER_SCHEMA = {
     values: ['map', 'nearest', 'linear', 'nearestMipmapNearest', 'nearestMipmapLinear', 'linearMipmapNearest', 'linearMipmapLinear'],
     default: 'map',
     group: 'Sampler',
+    label: 'minification filter',
     doc: "Minification (many texels per pixel). 'nearest'/'linear' read level 0 only (aliasing); '…Mipmap…' read the mip-maps: first word how to sample in a level, last how to pick levels (one level, or blend two: trilinear). 'map': the map's own setting.",
   },
   wrap: {
@@ -29,6 +31,7 @@ export const TEXTURE_SAMPLER_SCHEMA = {
     values: ['map', 'clamp', 'repeat', 'mirror'],
     default: 'map',
     group: 'Sampler',
+    label: 'wrap mode',
     doc: "Outside uv 0..1 (both axes): 'clamp' repeats the edge texels, 'repeat' tiles, 'mirror' tiles flipping every other copy. 'map': the map's own wrapS/wrapT.",
   },
   anisotropy: {
@@ -39,6 +42,7 @@ export const TEXTURE_SAMPLER_SCHEMA = {
     integer: true,
     ui: { min: 0, max: 16, step: 1 },
     group: 'Sampler',
+    label: 'anisotropy',
     doc: 'Anisotropic filtering samples (1 = off). 0: the map\'s own. three clamps it to the device\'s maximum and applies it only with a "…MipmapLinear" min filter and a non-nearest mag filter.',
   },
 } as const satisfies Schema;
@@ -49,6 +53,7 @@ export const TEXTURE_SCHEMA = {
     default: null,
     program: true,
     group: 'Texture',
+    label: 'image (map)',
     doc: "The image. sRGB maps (colorSpace SRGBColorSpace) are decoded to linear by the hardware; data maps (NoColorSpace) are used as they are. Its offset/repeat/rotation (texture.matrix) apply.",
   },
   ...TEXTURE_SAMPLER_SCHEMA,
@@ -58,6 +63,7 @@ export const TEXTURE_SCHEMA = {
     default: 'auto',
     program: true,
     group: 'Level of detail',
+    label: 'level of detail',
     doc: "How the mip level is chosen. 'auto': by the hardware from the derivatives, plus bias (texture(map, uv, bias)). 'level': the given level everywhere (textureLod). 'grad': from the derivatives scaled by gradScale (textureGrad).",
   },
   bias: {
@@ -67,6 +73,7 @@ export const TEXTURE_SCHEMA = {
     max: 16,
     ui: { min: -4, max: 4, step: 0.05 },
     group: 'Level of detail',
+    label: 'LOD bias',
     doc: "'auto': added to the level the hardware picks; +1 is one level blurrier, −1 one sharper. The device clamps it to its MAX_TEXTURE_LOD_BIAS.",
   },
   level: {
@@ -76,6 +83,8 @@ export const TEXTURE_SCHEMA = {
     max: 16,
     ui: { min: 0, max: 10, step: 0.05 },
     group: 'Level of detail',
+    label: 'mip level',
+    symbol: 'λ',
     doc: "'level': the mip level read everywhere (0 = full resolution); fractions blend two levels with a …MipmapLinear min filter.",
   },
   gradScale: {
@@ -86,6 +95,7 @@ export const TEXTURE_SCHEMA = {
     max: 256,
     ui: { min: 0.125, max: 8, step: 0.005 },
     group: 'Level of detail',
+    label: 'gradient scale',
     doc: "'grad': multiplies the uv derivatives given to textureGrad; 2 is one level coarser, ½ one finer.",
   },
   display: {
@@ -94,6 +104,7 @@ export const TEXTURE_SCHEMA = {
     default: 'map',
     program: true,
     group: 'Display',
+    label: 'display',
     doc: "'map': the texture. 'mipColors': the same sampling on a texture of the map's size whose every mip level has its own colour, so you see which level the hardware picked. 'level': a heat map of the level estimated in the shader from the derivatives (same colours).",
   },
   lit: {
@@ -101,6 +112,7 @@ export const TEXTURE_SCHEMA = {
     default: false,
     program: true,
     group: 'Display',
+    label: 'lit by the model',
     doc: 'Use the texture as the diffuse and ambient colour of the lighting model (c_d and c_a multiplied by it); off: the texture colour as it is.',
   },
   displacementMap: {
@@ -108,6 +120,7 @@ export const TEXTURE_SCHEMA = {
     default: null,
     program: true,
     group: 'Displacement',
+    label: 'height map',
     doc: 'A height map read in the vertex shader (red channel) that moves each vertex along its normal. Read with textureLod at displacementLevel: the vertex shader has no derivatives. Lighting normals are not changed.',
   },
   displacementScale: {
@@ -115,6 +128,7 @@ export const TEXTURE_SCHEMA = {
     default: 1,
     ui: { min: -2, max: 2, step: 0.01 },
     group: 'Displacement',
+    label: 'displacement scale',
     doc: 'Object-space distance for a height of 1.',
   },
   displacementLevel: {
@@ -124,6 +138,7 @@ export const TEXTURE_SCHEMA = {
     max: 16,
     ui: { min: 0, max: 8, step: 0.05 },
     group: 'Displacement',
+    label: 'height map level',
     doc: 'The mip level the vertex shader reads the height map at (0 = full detail; higher = smoother surface).',
   },
   ...LIGHTING_SCHEMA,

@@ -1,7 +1,9 @@
 import GUI from 'lil-gui';
-import type { Controller } from 'lil-gui';
+import type { ColorController, Controller, NumberController } from 'lil-gui';
 import type { Color } from 'three';
 import type { ParamSpec, Schema } from '../../params/schema';
+import { labelControl } from './controlLabel';
+import { guardNumberBox, keyboardSlider } from './numberControl';
 
 export interface SchemaControls {
   /** Shows a new value without firing onChange (after a preset or an undo). */
@@ -21,18 +23,23 @@ function toControl(spec: ParamSpec, value: unknown): unknown {
 
 /**
  * lil-gui controls for every option of a schema that has a control form (texture and
- * list options are left to the page). Folders follow the schema's `group`; names,
- * ranges, choices and tooltips all come from the schema entry.
+ * list options are left to the page). Folders follow the schema's `group`; labels,
+ * symbols, ranges, choices and tooltips all come from the schema entry.
+ *
+ * `onChange` may return false to refuse a value (PageState.control does, after reporting
+ * why): the control then shows the last good value again.
  */
 export function addSchemaControls(
   gui: GUI,
   schema: Schema,
   values: Record<string, unknown>,
-  onChange: (name: string, value: unknown) => void,
+  onChange: (name: string, value: unknown) => boolean | void,
   options: { only?: readonly string[]; skip?: readonly string[] } = {},
 ): SchemaControls {
   const proxy: Record<string, unknown> = {};
   const controllers: Record<string, Controller> = {};
+  // What each control last showed that the page took: a refused value goes back to it.
+  const lastGood: Record<string, unknown> = {};
   const folders = new Map<string, GUI>();
   const folderFor = (group: string | undefined): GUI => {
     if (!group) return gui;
@@ -65,8 +72,23 @@ export function addSchemaControls(
         break;
       }
     }
-    c.onChange((v: unknown) => onChange(name, v));
-    c.domElement.title = spec.doc;
+    lastGood[name] = proxy[name];
+    c.onChange((v: unknown) => {
+      if (onChange(name, v) === false) {
+        proxy[name] = lastGood[name];
+        if (spec.type === 'number') (c as NumberController).$input.value = String(lastGood[name]);
+        return;
+      }
+      lastGood[name] = v;
+    });
+    const commit = (v: unknown) => c.setValue(v);
+    if (spec.type === 'number') {
+      guardNumberBox(c as NumberController, spec, commit);
+      keyboardSlider(c as NumberController, spec, commit);
+    }
+    // The colour swatch opens the system picker from the keyboard too (lil-gui leaves it out of the tab order).
+    if (spec.type === 'color') (c as ColorController).$input.tabIndex = 0;
+    labelControl(c, name, spec);
     controllers[name] = c;
   }
   return {
@@ -78,6 +100,7 @@ export function addSchemaControls(
       if (!spec || !c) return;
       proxy[name] = toControl(spec, value);
       c.updateDisplay();
+      lastGood[name] = proxy[name];
     },
   };
 }

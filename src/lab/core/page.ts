@@ -80,15 +80,31 @@ export type DemoClaim =
    * Along the rows of `region`, the edges between the two colours are between `min` and
    * `max` pixels wide on average (pixels of neither colour, within `tolerance`, between them).
    */
-  | { kind: 'edgeWidth'; region: ClaimRegion; colors: readonly [ClaimRGB, ClaimRGB]; tolerance: number; min?: number; max?: number }
+  | {
+      kind: 'edgeWidth';
+      region: ClaimRegion;
+      colors: readonly [ClaimRGB, ClaimRGB];
+      tolerance: number;
+      min?: number;
+      max?: number;
+      /** Only the edges that go, left to right, from colors[from] to the other (absent: both kinds). */
+      from?: 0 | 1;
+    }
   /** At least `atLeast` of the pixels of `region` are one of `colors` (within `tolerance`). */
   | { kind: 'onlyColors'; region: ClaimRegion; colors: readonly ClaimRGB[]; tolerance: number; atLeast: number }
   /** The mean mip level read in `a` is at least `by` levels finer (lower) than in `b`. */
   | { kind: 'finerLevels'; a: ClaimRegion; b: ClaimRegion; by: number }
   /** The mean mip levels read in `a` and `b` are within `within` levels of each other. */
   | { kind: 'levelsMatch'; a: ClaimRegion; b: ClaimRegion; within: number }
+  /** The mean mip level read in `b` is `by` ± `within` levels coarser (higher) than in `a` (e.g. a LOD bias). */
+  | { kind: 'levelShift'; a: ClaimRegion; b: ClaimRegion; by: number; within: number }
   /** The mean mip level read in `region` is between `min` and `max`. */
   | { kind: 'meanLevel'; region: ClaimRegion; min: number; max: number }
+  /**
+   * The brightest spot of `region` (the centroid of its pixels within 3 of its peak luma) is
+   * within `within` canvas pixels of `at` (fractions of the canvas), where `formula` puts it.
+   */
+  | { kind: 'brightestAt'; region: ClaimRegion; at: readonly [number, number]; within: number; formula: string }
   /** Every one of these. */
   | { kind: 'all'; of: readonly DemoClaim[] };
 
@@ -97,8 +113,12 @@ export interface PageContext {
   viewport: HTMLElement;
   /** Host for the controls (lil-gui's container). */
   panel: HTMLElement;
-  /** The page's state when it was mounted (URL or preset). */
+  /** The page's state when it was mounted: the demo's state (when the URL names one), overridden by the URL's own keys. */
   query: URLSearchParams;
+  /** The keys the URL itself gave (beside `demo`); the rest of `query` came from the demo. */
+  fromLink?: URLSearchParams;
+  /** The state of the demo the URL names (empty without one): what a key absent from the URL means. */
+  demoState?: Readonly<Record<string, string>>;
   /** Writes the page's state back to the URL, without remounting. */
   setQuery(query: URLSearchParams): void;
   /** Shows problems (bad URL values, bad files…) as text; an empty list clears them. The page keeps its last good state. */

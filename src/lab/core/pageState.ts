@@ -1,5 +1,5 @@
-import { OptionError, defaults, validateParam, type ParamValue, type Schema } from '../../params/schema';
-import { readQuery, writeQuery } from '../../params/url';
+import { OptionError, defaults, validateParam, type ParamSpec, type ParamValue, type Schema } from '../../params/schema';
+import { formatParam, parseParam, readQuery } from '../../params/url';
 import type { PageContext } from './page';
 
 export interface PageState {
@@ -8,10 +8,35 @@ export interface PageState {
   problems: string[];
   /** Validates and stores one value; a bad one is reported and the last good value kept. Returns whether it was taken. */
   set(name: string, value: unknown): boolean;
-  /** Writes the state to the URL (only values that differ from the defaults). */
+  /** Writes the state to the URL: only the values a reload would not give back by itself (see below). */
   save(): void;
-  /** A control's onChange: validate and store, then `apply` and save; a bad value is reported and dropped. */
-  control(apply: () => void): (name: string, value: unknown) => void;
+  /** A control's onChange: validate and store, then `apply` and save; a bad value is reported and dropped (returns false: the control shows the last good value). */
+  control(apply: () => void): (name: string, value: unknown) => boolean;
+}
+
+/**
+ * The text a reload gives a key that is absent from the URL: the demo's, else the page's own
+ * starting state (entries a page puts under the link, e.g. the Lighting page's look), else the
+ * schema's default. Keys the link itself gave have no such text: they are always written.
+ */
+function impliedTexts(ctx: PageContext, schema: Schema, prefix: string, defaultValues: Record<string, ParamValue>): Map<string, string | undefined> {
+  const implied = new Map<string, string | undefined>();
+  const normal = (spec: ParamSpec, name: string, text: string): string | undefined => {
+    try {
+      return formatParam(spec, parseParam('', name, spec, text));
+    } catch {
+      return undefined; // a bad text never equals a value: the value is written
+    }
+  };
+  for (const [name, spec] of Object.entries(schema)) {
+    const key = prefix + name;
+    const demo = ctx.demoState?.[key];
+    if (demo !== undefined) implied.set(key, normal(spec, name, demo));
+    else if (!ctx.fromLink || ctx.fromLink.has(key)) implied.set(key, ctx.query.has(key) ? undefined : formatParam(spec, defaultValues[name]));
+    else if (ctx.query.has(key)) implied.set(key, normal(spec, name, ctx.query.get(key)!));
+    else implied.set(key, formatParam(spec, defaultValues[name]));
+  }
+  return implied;
 }
 
 /**
@@ -31,17 +56,22 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
       if (!mine && !known.some((k) => key.startsWith(k))) messages.push(`URL: unknown setting "${key}" ignored.`);
     }
   }
-  const defaultValues = defaults(owner, schema);
+  const implied = impliedTexts(ctx, schema, prefix, defaults(owner, schema));
+  // A refusal this state reported: the next value it takes clears it from the status line.
+  let refused = false;
   const state: PageState = {
     values,
     problems: messages,
     set(name, value) {
       try {
         values[name] = validateParam(owner, name, schema[name], value);
+        if (refused) ctx.report([]);
+        refused = false;
         return true;
       } catch (e) {
         if (e instanceof OptionError) {
-          ctx.report([`${e.message} — kept ${String(values[name])}.`]);
+          ctx.report([`${e.message} — kept ${String(shown(schema[name], values[name]))}.`]);
+          refused = true;
           return false;
         }
         throw e;
@@ -49,16 +79,28 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
     },
     save() {
       const q = new URLSearchParams(location.hash.split('?')[1] ?? '');
-      writeQuery(schema, values, defaultValues, q, prefix);
+      for (const [name, spec] of Object.entries(schema)) {
+        const key = prefix + name;
+        const text = formatParam(spec, values[name]);
+        if (text === undefined) continue;
+        if (text === implied.get(key)) q.delete(key);
+        else q.set(key, text);
+      }
       ctx.setQuery(q);
     },
     control(apply) {
       return (name, value) => {
-        if (!state.set(name, value)) return;
+        if (!state.set(name, value)) return false;
         apply();
         state.save();
+        return true;
       };
     },
   };
   return state;
+}
+
+/** A kept value as the user sees it (a colour as its hex text, not "a Color"). */
+function shown(spec: ParamSpec | undefined, value: ParamValue): string {
+  return (spec && formatParam(spec, value)) ?? String(value);
 }

@@ -1,11 +1,7 @@
+import { el } from './dom';
+import { isModified, resolveDemoLink, withoutDemo } from './demoLink';
 import type { LabPage, PageContext, Preset } from './page';
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  if (className) e.className = className;
-  if (text !== undefined) e.textContent = text;
-  return e;
-}
+import { buildShell, type ShellDom } from './shellDom';
 
 /** Route in the hash: #/<page id>?<state>. Nothing from it is ever written as HTML. */
 function parseHash(): { id: string; query: URLSearchParams } {
@@ -14,65 +10,49 @@ function parseHash(): { id: string; query: URLSearchParams } {
   return { id: decodeURIComponent(id), query: new URLSearchParams(q) };
 }
 
+const hashOf = (page: LabPage, q: URLSearchParams) => `#/${page.id}${q.toString() ? `?${q.toString()}` : ''}`;
+
+/** The page's own text, or the demo's title and text, marked "(modified)" with a way back once a control changed it. */
+function describe(dom: ShellDom, page: LabPage, preset: Preset | undefined, modified: boolean): void {
+  dom.description.demo.textContent = preset ? preset.title : '';
+  dom.description.modified.textContent = preset && modified ? ' (modified)' : '';
+  dom.description.text.textContent = preset ? `: ${preset.description}` : page.description;
+  dom.backToDemo.hidden = !(preset && modified);
+  dom.backToDemo.title = preset ? `Back to the state of the demo "${preset.title}"` : '';
+  dom.presetSelect.value = preset ? preset.id : '';
+}
+
+function fillPresets(select: HTMLSelectElement, page: LabPage): void {
+  const presets = page.presets ?? [];
+  const none = el('option', undefined, presets.length ? 'Choose a demo…' : 'No demos');
+  none.value = '';
+  select.replaceChildren(none, ...presets.map((p) => Object.assign(el('option', undefined, p.title), { value: p.id, title: p.description })));
+  select.disabled = presets.length === 0;
+  select.setAttribute('aria-label', `Demo of the ${page.title} page`);
+}
+
 /**
- * The lab's frame: navigation between pages, the demo (preset) menu, the stage the page
- * draws in, the control panel and the status line where problems are reported.
+ * The lab's frame (see buildShell) and its routing: `#/<page>?demo=<id>&<key>=<value>…`
+ * mounts the page with the demo's state and the URL's keys over it. A control change writes
+ * back only what differs from the demo, beside `demo=<id>`, so the link stays the demo's.
  */
 export function mountShell(root: HTMLElement, pages: LabPage[]): void {
-  root.className = 'lab';
-  const header = el('header', 'lab-header');
-  const brand = el('a', 'lab-brand');
-  brand.href = '#/';
-  brand.append(el('span', 'lab-logo'), el('span', 'lab-brand-name', 'shading-lab'));
-  const nav = el('nav', 'lab-nav');
-  const presetLabel = el('label', 'lab-preset');
-  presetLabel.append(el('span', undefined, 'Demo'));
-  const presetSelect = el('select');
-  presetSelect.setAttribute('aria-label', 'Demo preset');
-  presetLabel.append(presetSelect);
-  header.append(brand, nav, presetLabel);
-
-  const main = el('main', 'lab-main');
-  const stage = el('section', 'lab-stage');
-  const intro = el('div', 'lab-intro');
-  const title = el('h1');
-  const description = el('p');
-  intro.append(title, description);
-  const viewportHost = el('div', 'lab-viewport');
-  stage.append(intro, viewportHost);
-  const panel = el('aside', 'lab-panel');
-  main.append(stage, panel);
-  const status = el('footer', 'lab-status');
-  status.setAttribute('role', 'status');
-  root.append(header, main, status);
-
+  let current: { page: LabPage; preset: Preset | undefined } | null = null;
+  const dom = buildShell(root, () => current?.preset && (location.hash = hashOf(current.page, new URLSearchParams({ demo: current.preset.id }))));
   const tabs = new Map<string, HTMLAnchorElement>();
   for (const p of pages) {
     const a = el('a', 'lab-tab', p.title);
     a.href = `#/${p.id}`;
     a.title = p.description;
-    nav.append(a);
+    dom.nav.append(a);
     tabs.set(p.id, a);
   }
 
   let unmount: (() => void) | null = null;
   let ownHash = '';
-  let current: LabPage | null = null;
-
   const report = (messages: string[]) => {
-    status.replaceChildren(...messages.map((m) => el('div', 'lab-status-error', m)));
-    status.classList.toggle('has-errors', messages.length > 0);
-  };
-
-  const showPresets = (page: LabPage, query: URLSearchParams) => {
-    const presets: Preset[] = page.presets ?? [];
-    const none = el('option', undefined, presets.length ? 'Choose a demo…' : 'No demos');
-    none.value = '';
-    presetSelect.replaceChildren(none, ...presets.map((p) => Object.assign(el('option', undefined, p.title), { value: p.id, title: p.description })));
-    const active = query.get('demo');
-    const preset = presets.find((p) => p.id === active);
-    presetSelect.value = preset ? preset.id : '';
-    description.textContent = preset ? `${preset.title}: ${preset.description}` : page.description;
+    dom.status.replaceChildren(...messages.map((m) => el('div', 'lab-status-error', m)));
+    dom.status.classList.toggle('has-errors', messages.length > 0);
   };
 
   const mount = () => {
@@ -81,41 +61,56 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     if (!page) return;
     unmount?.();
     unmount = null;
-    viewportHost.replaceChildren();
-    panel.replaceChildren();
+    dom.viewport.replaceChildren();
+    dom.panel.replaceChildren();
     report([]);
-    current = page;
-    for (const [pid, a] of tabs) a.classList.toggle('active', pid === page.id);
-    title.textContent = page.title;
-    showPresets(page, query);
-    if (id && id !== page.id) report([`No page "${id}"; showing ${page.title}.`]);
+    const link = resolveDemoLink(query, page.presets ?? []);
+    let shellProblems = [...(id && id !== page.id ? [`No page "${id}"; showing ${page.title}.`] : []), ...link.problems];
+    current = { page, preset: link.preset };
+    for (const [pid, a] of tabs) {
+      a.classList.toggle('active', pid === page.id);
+      if (pid === page.id) a.setAttribute('aria-current', 'page');
+      else a.removeAttribute('aria-current');
+    }
+    tabs.get(page.id)?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+    dom.title.textContent = page.title;
+    fillPresets(dom.presetSelect, page);
+    describe(dom, page, link.preset, isModified(link.fromLink));
     const ctx: PageContext = {
-      viewport: viewportHost,
-      panel,
-      query,
+      viewport: dom.viewport,
+      panel: dom.panel,
+      query: link.query,
+      fromLink: link.fromLink,
+      demoState: link.preset?.state ?? {},
       setQuery(q) {
-        q.delete('demo');
-        const s = q.toString();
-        ownHash = `#/${page.id}${s ? `?${s}` : ''}`;
+        if (link.preset) q.set('demo', link.preset.id);
+        else q.delete('demo');
+        // `demo` first, so a link reads as the demo and what was changed in it.
+        const ordered = new URLSearchParams(link.preset ? { demo: link.preset.id } : {});
+        for (const [k, v] of q) if (k !== 'demo') ordered.set(k, v);
+        ownHash = hashOf(page, ordered);
         history.replaceState(null, '', ownHash);
-        presetSelect.value = '';
-        description.textContent = page.description;
+        shellProblems = [];
+        describe(dom, page, link.preset, isModified(ordered));
       },
-      report,
+      // The shell's own findings about the URL stay beside the page's, until the page rewrites the URL.
+      report: (messages) => report([...shellProblems, ...messages]),
     };
     try {
       unmount = page.mount(ctx);
     } catch (e) {
-      report([`${page.title} failed to start: ${(e as Error).message}`]);
+      ctx.report([`${page.title} failed to start: ${(e as Error).message}`]);
     }
+    if (shellProblems.length && !dom.status.children.length) report(shellProblems);
   };
 
-  presetSelect.addEventListener('change', () => {
-    const page = current;
-    const preset = page?.presets?.find((p) => p.id === presetSelect.value);
-    if (!page || !preset) return;
-    const q = new URLSearchParams({ demo: preset.id, ...preset.state });
-    location.hash = `#/${page.id}?${q.toString()}`;
+  dom.presetSelect.addEventListener('change', () => {
+    if (!current) return;
+    const { page, preset } = current;
+    const chosen = page.presets?.find((p) => p.id === dom.presetSelect.value);
+    // "Choose a demo…" leaves the demo and keeps what is on screen, its values written out.
+    if (!chosen) location.hash = hashOf(page, preset ? withoutDemo(parseHash().query, preset) : parseHash().query);
+    else location.hash = hashOf(page, new URLSearchParams({ demo: chosen.id }));
   });
   window.addEventListener('hashchange', () => {
     if (location.hash === ownHash) return;
