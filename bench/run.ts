@@ -1,7 +1,7 @@
 // npm run bench [-- name …]: runs bench/<name>.bench.ts (all of them without names) in
 // headless Chromium and writes bench/results/<name>.md, ending in a provenance block (commit,
 // tree state, date, Chromium, WebGL renderer, Node, CPUs: lib/provenance.ts), and <name>.json
-// with the raw figures and the same provenance.
+// with the raw figures and the same provenance. BENCH_RESULTS_DIR=<dir> writes there instead.
 import { readdirSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { openBenchContext } from './lib/context';

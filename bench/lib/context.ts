@@ -7,7 +7,7 @@ import { chromiumVersion, gitState, provenanceOf, webglInfo, type Provenance, ty
 export interface BenchContext {
   /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport. */
   openPage(width?: number, height?: number): Promise<BenchPage>;
-  /** Writes bench/results/<file> (markdown, PNG …) and returns its path. */
+  /** Writes bench/results/<file> (or $BENCH_RESULTS_DIR/<file>: markdown, PNG …) and returns its path. */
   writeResult(file: string, content: string | Uint8Array): string;
   resultsDir: string;
   /** Commit, tree state, date, browser, WebGL renderer, Node, CPUs (lib/provenance.ts); date = now. */
@@ -27,7 +27,8 @@ export async function openBenchContext(): Promise<BenchContext> {
   const { server, url } = await startViteServer();
   const browserServer = await startBrowserServer();
   const browser: Browser = await chromium.connect(browserServer.wsEndpoint());
-  const resultsDir = join(REPO_ROOT, 'bench', 'results');
+  // BENCH_RESULTS_DIR: a check run (after a move, on a busy machine) that must not replace the published results.
+  const resultsDir = process.env.BENCH_RESULTS_DIR ?? join(REPO_ROOT, 'bench', 'results');
   mkdirSync(resultsDir, { recursive: true });
   // The WebGL renderer strings, read from the first bench page opened.
   let webgl: Promise<WebGLInfo | null> | null = null;
