@@ -134,8 +134,8 @@ function rmse(a: Crop, b: Crop): number {
 const near = (c: Crop, i: number, rgb: ClaimRGB, tol: number) =>
   Math.abs(c.rgb[i] - rgb[0]) <= tol && Math.abs(c.rgb[i + 1] - rgb[1]) <= tol && Math.abs(c.rgb[i + 2] - rgb[2]) <= tol;
 
-/** Mean width in pixels of the transitions between two colours along the rows, and how many there were. */
-function edgeWidths(c: Crop, colors: readonly [ClaimRGB, ClaimRGB], tol: number): { mean: number; count: number } {
+/** Mean width in pixels of the transitions between two colours along the rows (only those leaving colors[from], if given), and how many there were. */
+function edgeWidths(c: Crop, colors: readonly [ClaimRGB, ClaimRGB], tol: number, from?: 0 | 1): { mean: number; count: number } {
   let sum = 0;
   let count = 0;
   for (let y = 0; y < c.height; y++) {
@@ -148,7 +148,7 @@ function edgeWidths(c: Crop, colors: readonly [ClaimRGB, ClaimRGB], tol: number)
         mids++;
         continue;
       }
-      if (last !== -1 && k !== last) {
+      if (last !== -1 && k !== last && (from === undefined || last === from)) {
         sum += mids;
         count++;
       }
@@ -223,9 +223,10 @@ export function evaluateClaim(claim: DemoClaim, region: (r: ClaimRegion) => Crop
       return { pass: e <= claim.rmse, measured: `RMSE ${f(e)} (≤ ${claim.rmse})` };
     }
     case 'edgeWidth': {
-      const { mean, count } = edgeWidths(region(claim.region), claim.colors, claim.tolerance);
+      const { mean, count } = edgeWidths(region(claim.region), claim.colors, claim.tolerance, claim.from);
       const pass = count >= 10 && (claim.min === undefined || mean >= claim.min) && (claim.max === undefined || mean <= claim.max);
-      return { pass, measured: `edges ${f(mean)} px wide on average over ${count} crossings (${claim.min ?? 0} … ${claim.max ?? '∞'})` };
+      const which = claim.from === undefined ? '' : ` leaving colour ${claim.from + 1}`;
+      return { pass, measured: `edges${which} ${f(mean)} px wide on average over ${count} crossings (${claim.min ?? 0} … ${claim.max ?? '∞'})` };
     }
     case 'onlyColors': {
       const c = region(claim.region);
@@ -245,6 +246,13 @@ export function evaluateClaim(claim: DemoClaim, region: (r: ClaimRegion) => Crop
       const b = meanLevel(region(claim.b));
       const pass = a.share > 0.5 && b.share > 0.5 && Math.abs(a.mean - b.mean) <= claim.within;
       return { pass, measured: `mean level ${f(a.mean)} vs ${f(b.mean)}: apart by ${f(Math.abs(a.mean - b.mean))} (≤ ${claim.within}; ${f(a.share * 100, 0)}%/${f(b.share * 100, 0)}% of pixels read)` };
+    }
+    case 'levelShift': {
+      const a = meanLevel(region(claim.a));
+      const b = meanLevel(region(claim.b));
+      const shift = b.mean - a.mean;
+      const pass = a.share > 0.5 && b.share > 0.5 && Math.abs(shift - claim.by) <= claim.within;
+      return { pass, measured: `mean level ${f(a.mean)} vs ${f(b.mean)}: coarser by ${f(shift)} (${claim.by} ± ${claim.within}; ${f(a.share * 100, 0)}%/${f(b.share * 100, 0)}% of pixels read)` };
     }
     case 'meanLevel': {
       const a = meanLevel(region(claim.region));
