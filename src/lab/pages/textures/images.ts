@@ -1,11 +1,6 @@
 import type { Texture } from 'three';
-import { bakePattern } from '../../../textures/bakePattern';
-import { checkerboardTexture } from '../../../textures/checkerboard';
-import { hillsTexture } from '../../../textures/heightMap';
+import { bakePattern, checkerboardTexture, hillsTexture, siemensStarTexture, uvGridTexture, zonePlateTexture } from '../../../index';
 import { loadPhoto } from '../../assets/photo';
-import { siemensStarTexture } from '../../../textures/siemensStar';
-import { uvGridTexture } from '../../../textures/uvGrid';
-import { zonePlateTexture } from '../../../textures/zonePlate';
 
 /**
  * The page's textures, made on first use and kept (the page owns them, so it may set

@@ -1,5 +1,4 @@
-import { LEVEL_COLORS } from '../../../reference/texture/levelColor';
-import { linearToSRGB } from '../../../reference/output';
+import { linearToSRGB, texture } from '../../../reference';
 
 /** The mip-colour legend: one swatch per level (the chain's colours), shown while a view uses them. */
 export function createLevelLegend(host: HTMLElement): { show(levels: number | null): void; dispose(): void } {
@@ -15,7 +14,7 @@ export function createLevelLegend(host: HTMLElement): { show(levels: number | nu
       const title = document.createElement('span');
       title.className = 'textures-legend-title';
       title.textContent = 'mip level';
-      const swatches = LEVEL_COLORS.slice(0, levels + 1).map((c, k) => {
+      const swatches = texture.LEVEL_COLORS.slice(0, levels + 1).map((c, k) => {
         const s = document.createElement('span');
         s.className = 'textures-swatch';
         s.textContent = String(k);

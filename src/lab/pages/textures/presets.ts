@@ -9,6 +9,9 @@ const FAR_RIGHT: ClaimRect = [0.54, 0.345, 0.92, 0.42];
 const LEFT_PLANE: ClaimRect = [0.05, 0.38, 0.47, 1];
 const LEVEL_LEFT: ClaimRect = [0.1, 0.37, 0.45, 0.7];
 const LEVEL_RIGHT: ClaimRect = [0.55, 0.37, 0.9, 0.7];
+// Mid-distance, where neither level 0 (the floor) nor the last level caps a shift of the level.
+const MID_LEFT: ClaimRect = [0.1, 0.4, 0.45, 0.55];
+const MID_RIGHT_MIRRORED = { rect: [0.55, 0.4, 0.9, 0.55], mirror: true } as const;
 const SPHERE: ClaimRect = [0.4, 0.25, 0.6, 0.75];
 const NEAREST = { 'm.magFilter': 'nearest', 'm.minFilter': 'nearest', 'm.anisotropy': '1' };
 const FILTERED = { 'm.magFilter': 'linear', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '16' };
@@ -44,6 +47,21 @@ export const presets: Preset[] = [
     state: { image: 'photo', repeat: '6', compare: 'mip colours', 'm.bias': '1.5', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '1' },
     // The levels read with bias 0 are finer than with +1.5 (less at the front, where level 0 is the floor).
     claim: { kind: 'finerLevels', a: { rect: LEFT_PLANE, with: { 'm.bias': '0' } }, b: LEFT_PLANE, by: 1 },
+  },
+  {
+    id: 'bias-vs-no-bias',
+    title: 'LOD bias against no bias',
+    description:
+      'Right, texture(tex, uv, bias) with bias +1.5: the hardware reads 1.5 levels coarser than it picks (blurrier); left, the same without a bias. Turn the display to mipColors to see the levels themselves.',
+    state: { image: 'photo', repeat: '6', compare: 'no bias', 'm.bias': '1.5', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '1' },
+    // In mip colours, the right half reads levels 1.5 higher than the (mirrored) left, where no level bound caps them.
+    claim: {
+      kind: 'levelShift',
+      a: { rect: MID_LEFT, with: { 'm.display': 'mipColors' } },
+      b: { ...MID_RIGHT_MIRRORED, with: { 'm.display': 'mipColors' } },
+      by: 1.5,
+      within: 0.2,
+    },
   },
   {
     id: 'mip-colours',
