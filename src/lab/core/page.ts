@@ -104,6 +104,8 @@ export type DemoClaim =
    * The brightest spot of `region` (the centroid of its pixels within 3 of its peak luma) is
    * within `within` canvas pixels of `at` (fractions of the canvas), where `formula` puts it.
    */
+  /** The mean HSV saturation ((max − min) / max of the bytes) of `region` is between `min` and `max`: a white highlight against a coloured one. */
+  | { kind: 'saturation'; region: ClaimRegion; min?: number; max?: number }
   | { kind: 'brightestAt'; region: ClaimRegion; at: readonly [number, number]; within: number; formula: string }
   /** Every one of these. */
   | { kind: 'all'; of: readonly DemoClaim[] };

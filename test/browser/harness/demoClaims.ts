@@ -66,6 +66,8 @@ export function queriesOf(claim: DemoClaim, preset: Preset, presets: readonly Pr
       case 'edgeWidth':
       case 'onlyColors':
       case 'meanLevel':
+      case 'brightestAt':
+      case 'saturation':
         return add(c.region);
       default:
         add(c.a);
@@ -83,6 +85,10 @@ interface Crop {
   height: number;
   /** RGB bytes, row by row. */
   rgb: number[];
+  /** Where it sits on its picture (pixels), and the picture's size. */
+  x0?: number;
+  y0?: number;
+  picture?: { width: number; height: number };
 }
 
 function crop(pic: Picture, rect: ClaimRect, mirror = false): Crop {
@@ -98,7 +104,7 @@ function crop(pic: Picture, rect: ClaimRect, mirror = false): Crop {
       rgb.push(pic.data[o], pic.data[o + 1], pic.data[o + 2]);
     }
   }
-  return { width: x1 - x0, height: y1 - y0, rgb };
+  return { width: x1 - x0, height: y1 - y0, rgb, x0, y0, picture: { width: pic.width, height: pic.height } };
 }
 
 const luma = (r: number, g: number, b: number) => 0.2126 * r + 0.7152 * g + 0.0722 * b;
@@ -192,6 +198,24 @@ function meanLevel(c: Crop): { mean: number; share: number } {
 
 const f = (x: number, d = 2) => x.toFixed(d);
 
+/** The centroid (picture pixels, pixel centres) of a crop's pixels within 3 of its peak luma. */
+function brightestSpot(c: Crop): { x: number; y: number } {
+  const l: number[] = [];
+  for (let i = 0; i < c.rgb.length; i += 3) l.push(luma(c.rgb[i], c.rgb[i + 1], c.rgb[i + 2]));
+  let peak = -Infinity;
+  for (const v of l) peak = Math.max(peak, v);
+  let sx = 0;
+  let sy = 0;
+  let n = 0;
+  l.forEach((v, i) => {
+    if (v < peak - 3) return;
+    sx += i % c.width;
+    sy += Math.floor(i / c.width);
+    n++;
+  });
+  return { x: c.x0! + sx / n + 0.5, y: c.y0! + sy / n + 0.5 };
+}
+
 /** Evaluates a claim; `picture` gives the picture of a region's state (see regionQuery). */
 export function evaluateClaim(claim: DemoClaim, region: (r: ClaimRegion) => Crop, pixel: (at: readonly [number, number]) => ClaimRGB): Verdict {
   switch (claim.kind) {
@@ -253,6 +277,24 @@ export function evaluateClaim(claim: DemoClaim, region: (r: ClaimRegion) => Crop
       const shift = b.mean - a.mean;
       const pass = a.share > 0.5 && b.share > 0.5 && Math.abs(shift - claim.by) <= claim.within;
       return { pass, measured: `mean level ${f(a.mean)} vs ${f(b.mean)}: coarser by ${f(shift)} (${claim.by} ± ${claim.within}; ${f(a.share * 100, 0)}%/${f(b.share * 100, 0)}% of pixels read)` };
+    }
+    case 'saturation': {
+      const c = region(claim.region);
+      let sum = 0;
+      for (let i = 0; i < c.rgb.length; i += 3) {
+        const hi = Math.max(c.rgb[i], c.rgb[i + 1], c.rgb[i + 2]);
+        sum += hi ? (hi - Math.min(c.rgb[i], c.rgb[i + 1], c.rgb[i + 2])) / hi : 0;
+      }
+      const s = sum / (c.rgb.length / 3);
+      const pass = (claim.min === undefined || s >= claim.min) && (claim.max === undefined || s <= claim.max);
+      return { pass, measured: `mean saturation ${f(s, 3)} (${claim.min ?? 0} … ${claim.max ?? 1})` };
+    }
+    case 'brightestAt': {
+      const c = region(claim.region);
+      const { x, y } = brightestSpot(c);
+      const [w, h] = [c.picture!.width, c.picture!.height];
+      const off = Math.hypot(x - claim.at[0] * w, y - claim.at[1] * h);
+      return { pass: off <= claim.within, measured: `brightest spot at (${f(x / w, 3)}, ${f(y / h, 3)}), ${claim.formula} at (${f(claim.at[0], 3)}, ${f(claim.at[1], 3)}): ${f(off, 1)} px apart (≤ ${claim.within})` };
     }
     case 'meanLevel': {
       const a = meanLevel(region(claim.region));

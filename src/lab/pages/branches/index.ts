@@ -1,0 +1,83 @@
+import './branches.css';
+import { OrthographicCamera, Scene } from 'three';
+import { addSchemaControls, createPanel } from '../../core/controls';
+import type { LabPage, PageContext } from '../../core/page';
+import { createPageState } from '../../core/pageState';
+import { renderedSignal } from '../../core/renderedSignal';
+import { createViewport } from '../../core/viewport';
+import { costTableView } from './costTable';
+import { presets } from './presets';
+import { branchMaterial, fullScreenQuad } from './shaders';
+import { BRANCHES_PAGE_SCHEMA, type BranchVariant } from './state';
+import { lectureCases, measureCosts } from './timing';
+
+/** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
+export const RENDERED_SIGNAL = 'branches';
+
+function mount(ctx: PageContext): () => void {
+  const state = createPageState(ctx, 'Branches page', BRANCHES_PAGE_SCHEMA);
+  ctx.report(state.problems);
+  const view = createViewport(ctx.viewport, { antialias: false });
+  const rendered = renderedSignal(RENDERED_SIGNAL);
+  const quad = fullScreenQuad();
+  const scene = new Scene().add(quad);
+  const camera = new OrthographicCamera();
+  const costs = costTableView(ctx.viewport);
+
+  let dirty = true;
+  const apply = () => {
+    const v = state.values;
+    quad.material?.dispose();
+    quad.material = branchMaterial({ variant: v.variant as BranchVariant, everyOtherPixel: v.condition === 'every other pixel', work: v.work as number, bigPath: !!v.big });
+    dirty = true;
+  };
+  apply();
+  view.onResize(() => (dirty = true));
+
+  const gui = createPanel(ctx.panel, 'Branches');
+  addSchemaControls(gui, BRANCHES_PAGE_SCHEMA, state.values, state.control(apply));
+
+  let alive = true;
+  const measure = async () => {
+    costs.measuring();
+    const table = await measureCosts(view.renderer, lectureCases(state.values.work as number));
+    if (!alive) return;
+    costs.show(table);
+    dirty = true; // the measurement drew into its own target; draw the picture again
+    document.body.dataset.measured = RENDERED_SIGNAL;
+  };
+  costs.button.addEventListener('click', () => void measure());
+
+  let first = true;
+  const stop = view.loop(() => {
+    if (!dirty) return;
+    dirty = false;
+    view.renderer.render(scene, camera);
+    rendered.raise();
+    if (first) void measure();
+    first = false;
+  });
+
+  return () => {
+    alive = false;
+    delete document.body.dataset.measured;
+    rendered.clear();
+    stop();
+    gui.destroy();
+    costs.dispose();
+    quad.material.dispose();
+    quad.geometry.dispose();
+    view.dispose();
+  };
+}
+
+export const page: LabPage = {
+  id: 'branches',
+  title: 'Branches',
+  order: 7,
+  description:
+    "Thinking about shaders: the same little program runs over many pixels in lock-step, so where neighbours disagree about an if, they run both paths. if (x > .5) { big } else { small } against the same picture from built-ins (step, mix), and against a condition on a uniform, with each way's measured cost. On SwiftShader, a CPU that runs pixels in groups, both paths cost wherever a group disagrees.",
+  presets,
+  schemas: [{ owner: 'Branches page', prefix: '', schema: BRANCHES_PAGE_SCHEMA }],
+  mount,
+};

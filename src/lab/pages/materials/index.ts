@@ -1,0 +1,80 @@
+import './materials.css';
+import { addSchemaControls, createPanel } from '../../core/controls';
+import type { LabPage, PageContext } from '../../core/page';
+import { createPageState } from '../../core/pageState';
+import { renderedSignal } from '../../core/renderedSignal';
+import { createViewport } from '../../core/viewport';
+import { createOrbitCamera } from '../../core/orbitCamera';
+import { paneLabels, renderPanes } from './panes';
+import { presets } from './presets';
+import { buildSection, type Section } from './sections';
+import { createMaterialsStage } from './stage';
+import { MATERIALS_PAGE_SCHEMA, usedOptions } from './state';
+
+/** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
+export const RENDERED_SIGNAL = 'materials';
+
+function mount(ctx: PageContext): () => void {
+  const state = createPageState(ctx, 'Materials page', MATERIALS_PAGE_SCHEMA);
+  ctx.report(state.problems);
+  const view = createViewport(ctx.viewport);
+  const labels = paneLabels(ctx.viewport);
+  const rendered = renderedSignal(RENDERED_SIGNAL);
+  const { camera, orbit } = createOrbitCamera(view);
+  camera.position.set(0, 0, 1);
+  const stage = createMaterialsStage(camera);
+
+  let section: Section | null = null;
+  const apply = () => {
+    const previous = section;
+    section = buildSection(state.values);
+    previous?.materials.forEach((m) => m.dispose());
+    if (section.distance !== previous?.distance) camera.position.setLength(section.distance);
+    stage.mesh.scale.set(1, section.scaleY, 1);
+    labels.set(section.labels);
+  };
+  apply();
+
+  const gui = createPanel(ctx.panel, 'Materials');
+  const controls = addSchemaControls(gui, MATERIALS_PAGE_SCHEMA, state.values, state.control(() => (apply(), showUsed())));
+  const showUsed = () => {
+    const used = usedOptions(state.values);
+    for (const [name, c] of Object.entries(controls.controllers)) c.show(used.includes(name));
+    for (const [group, folder] of controls.folders) folder.show(used.some((n) => MATERIALS_PAGE_SCHEMA[n as keyof typeof MATERIALS_PAGE_SCHEMA].group === group));
+  };
+  showUsed();
+
+  const stop = view.loop(() => {
+    orbit.update();
+    const { width, height } = view.size();
+    const s = section!;
+    renderPanes(view.renderer, camera, width, height, s.materials.length, (i, cam) => {
+      stage.mesh.material = s.materials[i];
+      stage.scaleLights(s.timesPi[i]);
+      view.renderer.render(stage.scene, cam);
+    });
+    rendered.raise();
+  });
+
+  return () => {
+    rendered.clear();
+    stop();
+    gui.destroy();
+    orbit.dispose();
+    labels.dispose();
+    section?.materials.forEach((m) => m.dispose());
+    stage.dispose();
+    view.dispose();
+  };
+}
+
+export const page: LabPage = {
+  id: 'materials',
+  title: 'Materials',
+  order: 6,
+  description:
+    "What does THREE actually do? One sphere, one light, one colour under a ShaderMaterial (ours), MeshPhongMaterial, MeshStandardMaterial and MeshPhysicalMaterial; the alternative workflow (metalness and roughness against c_s and p); and why normals go through the inverse transpose. three's lights are × π for its materials, which divide by π.",
+  presets,
+  schemas: [{ owner: 'Materials page', prefix: '', schema: MATERIALS_PAGE_SCHEMA }],
+  mount,
+};
