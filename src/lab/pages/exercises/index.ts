@@ -113,6 +113,7 @@ function mount(ctx: PageContext): () => void {
   const ws = createWorkspace(work, {
     check: () => check(true),
     edited: () => {
+      delete document.body.dataset.graded; // the verdict shown is for the code before this edit
       keep(withDraft(progress, ex.id, ws.code()));
       if (state.values.code) saveUrl(''); // the link's code is no longer what is shown
       window.clearTimeout(timer);
