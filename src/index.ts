@@ -7,7 +7,7 @@
 // The materials and their options
 export { PhongModelMaterial, type PhongModelOptions, type FixedLightInput, type ColorInput } from './materials/PhongModelMaterial';
 export { PatternMaterial, type PatternOptions, type PatternName, type AntialiasMode } from './materials/PatternMaterial';
-export { PatternGroundTruthMaterial } from './materials/pattern/PatternGroundTruthMaterial';
+export { PatternGroundTruthMaterial, type GroundTruthOptions } from './materials/pattern/PatternGroundTruthMaterial';
 export { TextureMaterial, type TextureMaterialOptions, type MagFilterOption, type MinFilterOption, type WrapOption } from './materials/TextureMaterial';
 
 // Loaded models (glTF's MeshStandardMaterial, …) to PhongModelMaterial

@@ -2,7 +2,8 @@ import { Color, Texture, Vector3, type ColorRepresentation } from 'three';
 
 /**
  * One declaration per option. The same entry drives validation (here), the lab's
- * controls (src/lab/controls), URL state (./url.ts) and the material's properties.
+ * controls (src/lab/core/controls.ts), URL state (./url.ts), the CLI's flags (tools/cli)
+ * and the material's properties.
  *
  * `program: true` marks options whose change needs another shader program
  * (a define); the rest are uniforms and cost nothing to change.

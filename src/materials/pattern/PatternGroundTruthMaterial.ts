@@ -1,3 +1,4 @@
+import type { OptionsOf } from '../../params/types';
 import { Color, Matrix4, Vector2, Vector4, type BufferGeometry, type Camera, type Object3D, type WebGLRenderer } from 'three';
 import { GROUND_TRUTH_SCHEMA } from '../../params/pattern';
 import type { ParamValue } from '../../params/schema';
@@ -66,7 +67,10 @@ const _v = new Vector4();
  * by intersecting the ray with the plane (slPlaneUv, src/glsl/aa/planeUv.glsl), not from derivatives.
  * The average is of linear colours. Used by the aa benchmark and the lab's error overlay.
  */
-export class PatternGroundTruthMaterial extends SchemaMaterial {
+/** PatternGroundTruthMaterial's options: GROUND_TRUTH_SCHEMA's entries, each optional. */
+export type GroundTruthOptions = OptionsOf<typeof GROUND_TRUTH_SCHEMA>;
+
+export class PatternGroundTruthMaterial extends SchemaMaterial<GroundTruthOptions> {
   declare pattern: string;
   declare color1: Color;
   declare color2: Color;
@@ -75,7 +79,7 @@ export class PatternGroundTruthMaterial extends SchemaMaterial {
   declare samples: number;
   declare jitter: boolean;
 
-  constructor(options: Record<string, unknown> = {}) {
+  constructor(options: GroundTruthOptions = {}) {
     super('PatternGroundTruthMaterial', GROUND_TRUTH_SCHEMA, options);
     registerShadingLabChunks(); // its shader includes the library's chunks
   }

@@ -1,5 +1,5 @@
 import type { Color, Material } from 'three';
-import { PatternGroundTruthMaterial, PatternMaterial, type PatternOptions, type ValuesOf } from '../../../index';
+import { PatternGroundTruthMaterial, PatternMaterial, type GroundTruthOptions, type PatternOptions, type ValuesOf } from '../../../index';
 import { blurFromPixels } from './blurPixels';
 import { LectureStripesMaterial } from './lectureStripes';
 import type { PROCEDURAL_PAGE_SCHEMA } from './state';
@@ -47,7 +47,7 @@ export class PageMaterials {
     this.strips.forEach((s, i) => s.setOptions({ ...m, frequency, antialias: 'blur', blur: blurFromPixels(STRIP_BLURS[i], (uvFwidth ?? 0) * frequency) } as PatternOptions));
     this.lecture.set({ color1: m.color1 as Color, color2: m.color2 as Color, width: m.width as number, frequency, blur: this.values.antialias === 'blur' ? blur : 0 });
     const shared = { pattern: m.pattern, color1: m.color1, color2: m.color2, frequency, width: m.width };
-    this.truthPlane.setOptions(shared);
+    this.truthPlane.setOptions(shared as GroundTruthOptions);
     this.truthSphere.setOptions({ ...m, frequency, antialias: 'supersample', samples: 8 } as PatternOptions);
   }
 
