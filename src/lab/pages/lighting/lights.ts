@@ -1,5 +1,5 @@
 import { AmbientLight, Color, DirectionalLight, Group, HemisphereLight, PointLight, SpotLight, type Light } from 'three';
-import type { ParamValue } from '../../../params/schema';
+import type { ParamValue } from '../../../index';
 
 /** The page's scene lights, rebuilt from its state without touching the materials. */
 export class LabLights extends Group {

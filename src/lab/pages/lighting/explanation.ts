@@ -1,0 +1,37 @@
+import type { ParamValue, PhongModelMaterial } from '../../../index';
+
+type Values = Record<string, ParamValue>;
+
+/** What differs between the two sides, said on the page (the labels only name them). */
+export function explain(compare: string, brdf: string, compensated: boolean, asLecture: boolean): string {
+  const lines: string[] = [];
+  if (compare === 'MeshPhongMaterial' && brdf === 'classic')
+    lines.push(
+      `classic ≠ three: three divides the diffuse term by π${compensated ? ' (its lights are × π here)' : ''}, its specular is normalised Blinn-Phong — (p/2 + 1)/(4π) with Schlick's Fresnel — and it has no ambient colour of its own (c_a is always the diffuse colour). Compare 'other brdf': ours with brdf 'three', MeshPhongMaterial's maths.`,
+    );
+  else if (compare === 'MeshPhongMaterial') lines.push("brdf 'three' is MeshPhongMaterial's maths (diffuse / π, normalised Blinn-Phong with Fresnel): the halves should match.");
+  else if (compare === 'other brdf')
+    lines.push("Right: brdf '" + (brdf === 'classic' ? 'three' : 'classic') + "'. 'three' divides the diffuse term by π and normalises the specular ((p/2 + 1)/(4π), Schlick's Fresnel), as MeshPhongMaterial; 'classic' is the lecture's model, no π.");
+  else if (compare === 'directional vs point')
+    lines.push('A directional light has one direction l for every point; a point light has its own l = normalize(lightPos − p) at each point p, and fades with distance: its highlight sits elsewhere and it lights less than half the sphere.');
+  else if (compare === 'other frame')
+    lines.push("The same numbers, given in view coordinates (they move with the camera) or in world coordinates (they stay in the scene): the same only while the camera sits at the world's origin looking down −z.");
+  if (asLecture)
+    lines.push(
+      "Colours as the lecture's ShaderMaterial: the numbers written are the numbers lit and shown — no colour management. three's colour management instead decodes sRGB colours to linear (gamma ≈ 2.2), lights in linear space and encodes the sum for the screen: other numbers on screen for the same text.",
+    );
+  return lines.join(' ');
+}
+
+const described = (o: PhongModelMaterial, compare: unknown) =>
+  `PhongModelMaterial — ${o.shading}, ${o.specularModel}${o.brdf === 'three' ? ", brdf 'three'" : ''}${
+    compare === 'other twoSided' || o.twoSided ? (o.twoSided ? ', twoSided |n·l|' : ', max(n·l, 0)') : ''
+  }${compare === 'other frame' && o.fixedLights.length ? `, light in ${o.fixedLights[0].frame} coordinates` : ''}`;
+
+/** The two sides' labels. */
+export function sideLabels(p: Values, ours: PhongModelMaterial, alt: PhongModelMaterial, compensated: boolean): [string, string] {
+  const light = (k: string) => `(${[p[`${k}.x`], p[`${k}.y`], p[`${k}.z`]].join(', ')})`;
+  if (p.compare === 'directional vs point') return [`directional light from ${light('dir')}`, `point light at ${light('point')}`];
+  const right = p.compare === 'MeshPhongMaterial' ? `MeshPhongMaterial (three.js)${compensated ? ', lights × π' : ''}` : described(alt, p.compare);
+  return [described(ours, p.compare), right];
+}
