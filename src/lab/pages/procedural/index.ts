@@ -49,7 +49,7 @@ function mount(ctx: PageContext): () => void {
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
   const rendered = renderedSignal(RENDERED_SIGNAL);
-  const { camera, orbit, zoom } = createOrbitCamera(view, { near: 0.01, maxPolarAngle: ABOVE_THE_PLANE, fresh: preset?.ownCamera, zoom: { mode: 'value', min: -5, max: 5 } });
+  const { camera, orbit, zoom } = createOrbitCamera(view, { near: 0.01, fresh: preset?.ownCamera, zoom: { mode: 'value', min: -5, max: 5 } });
   split.setLayout(preset?.layout ?? 'split', { camera, target: orbit.target });
   // The view moved: the truth is redrawn, and blur in pixels converted again.
   let moved = true;
@@ -75,7 +75,10 @@ function mount(ctx: PageContext): () => void {
   const apply = () => {
     heatmap.invalidate();
     const p = values();
-    if (probe.show(p.probe)) orbit.setHome(new Vector3(...HOMES[p.probe].position), new Vector3(...HOMES[p.probe].target));
+    if (probe.show(p.probe)) {
+      orbit.maxPolarAngle = p.probe === 'plane' ? ABOVE_THE_PLANE : Math.PI;
+      orbit.setHome(new Vector3(...HOMES[p.probe].position), new Vector3(...HOMES[p.probe].target));
+    }
     // Zoomed in, the lens magnifies (camera.zoom); zoomed out, the pattern gets finer (materials.apply).
     camera.zoom = Math.pow(2, Math.max(p.zoom, 0));
     camera.updateProjectionMatrix();

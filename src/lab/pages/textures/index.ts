@@ -1,5 +1,5 @@
 import './textures.css';
-import { AmbientLight, Color, DirectionalLight, Scene, type Texture } from 'three';
+import { AmbientLight, Color, DirectionalLight, Scene, Vector3, type Texture } from 'three';
 import { TextureMaterial, TEXTURE_SCHEMA, type ValuesOf } from '../../../index';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
@@ -22,6 +22,7 @@ const MATERIAL_PREFIX = 'm.';
 export const RENDERED_SIGNAL = 'textures';
 // The page's starting look: good filtering, so 'no filtering' on the left shows what it buys.
 const BASE_STATE = { 'm.magFilter': 'linear', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '16', 'm.wrap': 'repeat' };
+const ABOVE_THE_FLOOR = Math.PI / 2 - 0.06;
 // Survives remounts (presets remount the page); the user loaded it, the user replaces it.
 let userImage: { texture: Texture; name: string } | null = null;
 
@@ -49,7 +50,9 @@ function mount(given: PageContext): () => void {
   const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
   ctx.viewport.append(note);
   const rendered = renderedSignal(RENDERED_SIGNAL);
-  const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200 });
+  const preset = presets.find((p) => p.id === ctx.query.get('demo'));
+  const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200, fresh: preset?.ownCamera });
+  split.setLayout(preset?.layout ?? 'split', { camera, target: orbit.target });
   const scene = createScene();
   const ours = new TextureMaterial();
   const left = new TextureMaterial();
@@ -78,9 +81,9 @@ function mount(given: PageContext): () => void {
     probes.show(p.probe);
     if (p.probe !== probe) {
       probe = p.probe;
-      camera.position.set(...VIEWS[probe].position);
-      orbit.target.set(...VIEWS[probe].target);
-      orbit.update();
+      // Orbit stays above the floors (from below they show nothing); round the sphere it is free.
+      orbit.maxPolarAngle = probe === 'sphere' ? Math.PI : ABOVE_THE_FLOOR;
+      orbit.setHome(new Vector3(...VIEWS[probe].position), new Vector3(...VIEWS[probe].target));
     }
     split.setEnabled(p.compare !== 'off');
     const right = describeMaterial(mat.values, ours.sampledTexture, deviceMax);
@@ -111,7 +114,7 @@ function mount(given: PageContext): () => void {
       r.render(scene, camera);
       probes.use(ours);
     };
-    split.render(r, drawLeft, () => r.render(scene, camera));
+    split.render(r, drawLeft, () => r.render(scene, camera), camera);
     const img = current?.image as { width?: number; height?: number } | undefined;
     const size = current && img?.width ? `${img.width}×${img.height}, ${mipLevelCount(current)} levels` : 'loading…';
     const name = page.values.image === 'your image' && userImage ? userImage.name : String(page.values.image);
