@@ -30,6 +30,7 @@ export function createEditorLayout(host: HTMLElement) {
   toolbar.append(tabs, jump, compile, reset);
   const editorHost = el('div', 'editor-cm');
   const log = el('div', 'editor-log');
+  log.tabIndex = 0; // it scrolls: reachable from the keyboard (axe: scrollable-region-focusable)
   log.setAttribute('role', 'status');
   log.setAttribute('aria-live', 'polite');
   code.append(toolbar, editorHost, log);

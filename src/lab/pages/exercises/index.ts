@@ -40,6 +40,7 @@ function mount(ctx: PageContext): () => void {
   const page = el('div', 'ex-page');
   const work = el('div', 'ex-work');
   const side = el('div', 'ex-results');
+  side.tabIndex = 0; // it scrolls: reachable from the keyboard (axe: scrollable-region-focusable)
   page.append(work, side);
   ctx.viewport.append(page);
 
