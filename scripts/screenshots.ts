@@ -21,8 +21,9 @@ try {
   for (const [size, viewport] of Object.entries(SIZES)) {
     const page = await browser.newPage({ viewport, deviceScaleFactor: 1 });
     page.on('pageerror', (e) => console.error('page error:', e.message));
-    await page.goto(`${url}/src/lab/index.html#/lighting`);
-    await page.waitForSelector('.lab-nav a');
+    // A fresh Vite server transforms every page's modules on the first load: give it minutes.
+    await page.goto(`${url}/src/lab/index.html#/lighting`, { timeout: 300_000 });
+    await page.waitForSelector('.lab-nav a', { timeout: 300_000 });
     const ids = asked.length === 0 ? ['lighting'] : asked.includes('all') ? await pageIds(page) : asked;
     for (const id of ids) {
       await page.evaluate((h) => {
