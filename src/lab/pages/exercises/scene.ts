@@ -2,8 +2,8 @@ import { BufferAttribute, Color, PerspectiveCamera, PlaneGeometry, SphereGeometr
 import { checkerboardTexture, uvGridTexture } from '../../../index';
 import type { ExerciseView, GeometryName, TextureName } from './types';
 
-// The exercises' probes. The knot has few segments around its tube on purpose: a normal
-// that is not renormalised after interpolation shows between them.
+// The exercises' probes. The knot and the bowl have few segments on purpose: a normal that
+// is not renormalised after interpolation shows between them.
 
 function colouredKnot(): BufferGeometry {
   const g = new TorusKnotGeometry(0.8, 0.28, 128, 12);
@@ -27,7 +27,7 @@ export function createGeometry(name: GeometryName): BufferGeometry {
       return colouredKnot();
     case 'bowl':
       // an open cap, its opening turned towards the front camera: both faces show
-      return new SphereGeometry(1.1, 48, 24, 0, 2 * Math.PI, 0, 0.62 * Math.PI).rotateX(-1.2);
+      return new SphereGeometry(1.1, 12, 6, 0, 2 * Math.PI, 0, 0.62 * Math.PI).rotateX(-1.2);
     case 'coarseSphere':
       return new SphereGeometry(1, 14, 9);
     case 'plane':

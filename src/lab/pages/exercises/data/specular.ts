@@ -41,6 +41,12 @@ const VIEWS: ExerciseView[] = [
     camera: [3.3, -0.8, 2.4],
     uniforms: { lightDir: unit([0.9, -0.3, 0.5]), lightColor: [0.9, 0.95, 1], baseColor: [0.15, 0.35, 0.6], specularColor: [1, 0.85, 0.6], shininess: 80 },
   },
+  {
+    // light from behind the knot: only rims are lit, and a highlight where n·l < 0 would show
+    label: 'camera above, light from behind',
+    camera: [0.6, 2.2, 3.6],
+    uniforms: { lightDir: unit([0.25, 0.35, -1]), lightColor: [1, 1, 1], baseColor: [0.6, 0.5, 0.2], specularColor: [0.9, 0.9, 0.9], shininess: 30 },
+  },
 ];
 
 const specularTarget = (view: ExerciseView, specularModel: 'phong' | 'blinn') => ({
@@ -79,9 +85,9 @@ export const phongSpecular: Exercise = {
       code: edit(phongSolution, 'fragment', 'reflect(-lightDir, n)', 'reflect(lightDir, n)'),
     },
     {
-      id: 'eye-sign',
-      message: 'The eye vector points away from the eye: in view coordinates the camera is at the origin, so ê = normalize(-fPosition).',
-      code: edit(phongSolution, 'fragment', 'normalize(-fPosition)', 'normalize(fPosition)'),
+      id: 'eye-unnormalized',
+      message: 'The eye vector is not a unit vector: -fPosition is as long as the distance to the camera, so ê·r̂ is far above 1 and the highlight floods the surface. ê = normalize(-fPosition).',
+      code: edit(phongSolution, 'fragment', 'normalize(-fPosition)', '(-fPosition)'),
     },
     { id: 'ungated', message: UNGATED, code: edit(phongSolution, 'fragment', 'step(0.0, nl) * ', '') },
   ],
