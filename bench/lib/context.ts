@@ -4,6 +4,9 @@ import { chromium, type Browser, type Page } from 'playwright-core';
 import { REPO_ROOT, startBrowserServer, startViteServer } from '../../tools/browser/server';
 import { chromiumVersion, gitState, provenanceOf, webglInfo, type Provenance, type WebGLInfo } from './provenance';
 
+/** How long a bench page may take to start (Vite's first transform of every scene on a busy machine). */
+const PAGE_START_MS = 180_000;
+
 export interface BenchContext {
   /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport. */
   openPage(width?: number, height?: number): Promise<BenchPage>;
@@ -45,8 +48,9 @@ export async function openBenchContext(): Promise<BenchContext> {
       const page = await browser.newPage({ viewport: { width, height } });
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
-      await page.goto(`${url}/bench/page/index.html`);
-      await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: 60_000 }).catch(() => {
+      // 'commit', then the page's own ready flag: Vite transforms the scenes cold on first load, which can outlast a 'load' wait.
+      await page.goto(`${url}/bench/page/index.html`, { waitUntil: 'commit', timeout: PAGE_START_MS });
+      await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: PAGE_START_MS }).catch(() => {
         throw new Error(`bench page did not start: ${errors.join('; ')}`);
       });
       webgl ??= webglInfo(page).catch(() => null);
