@@ -51,8 +51,8 @@ export function createExerciseList(panel: HTMLElement, exercises: readonly Exerc
         it.b.classList.toggle('current', it.ex.id === current);
         if (it.ex.id === current) it.b.setAttribute('aria-current', 'step');
         else it.b.removeAttribute('aria-current');
-        it.mark.textContent = ok ? '✓' : '';
-        it.b.setAttribute('aria-label', `${it.ex.title}${ok ? ' (passed)' : ''}`);
+        // The button's name is its visible text, "(passed)" added for screen readers (axe: label-content-name-mismatch).
+        it.mark.replaceChildren(...(ok ? ['✓', el('span', 'sr-only', ' (passed)')] : []));
       }
     },
   };
