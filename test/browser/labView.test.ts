@@ -151,6 +151,31 @@ describe('the camera on the Lighting page', () => {
     expect(await divider.getAttribute('aria-valuenow')).toBe('5');
     expect(await divider.evaluate((e) => e.matches(':focus-visible'))).toBe(true);
   });
+
+  it('lays the sphere comparison side by side: two whole spheres, one per half', async () => {
+    const page = lab.page;
+    await open(page, 'lighting', { layout: 'side-by-side' });
+    const p = await drawn(page);
+    const half = Math.round(p.width / 2);
+    for (const [x0, x1] of [[0, half], [half, p.width]]) {
+      // The sphere: what is brighter than the page's background (#07080b), lit or in ambient light.
+      let [minX, maxX, minY, maxY] = [Infinity, -Infinity, Infinity, -Infinity];
+      for (let y = 0; y < p.height; y++)
+        for (let x = x0; x < x1; x++) {
+          const i = (y * p.width + x) * 4;
+          if (p.data[i] + p.data[i + 1] + p.data[i + 2] > 36) [minX, maxX, minY, maxY] = [Math.min(minX, x), Math.max(maxX, x), Math.min(minY, y), Math.max(maxY, y)];
+        }
+      expect(minX, 'inside its half').toBeGreaterThan(x0 + 4);
+      expect(maxX, 'inside its half').toBeLessThan(x1 - 4);
+      expect(minY).toBeGreaterThan(4);
+      expect(maxY).toBeLessThan(p.height - 4);
+      // Round, not squeezed into half the width (the whole view's aspect in a half would make it
+      // about half as wide as high): as wide as high, within the dark rim on the unlit side.
+      expect(Math.abs(maxX - minX - (maxY - minY)) / (maxY - minY)).toBeLessThan(0.08);
+    }
+    expect(await page.locator('.split-label-left').isVisible()).toBe(true);
+    expect(await page.locator('.split-label-right').isVisible()).toBe(true);
+  });
 });
 
 describe('the Procedural page', () => {

@@ -7,7 +7,7 @@ export type Magnification = (typeof MAGNIFICATIONS)[number];
 
 export interface Magnifier {
   readonly factor: Magnification;
-  /** Draws one pixel per n×n block of screen pixels, shown as blocks (no smoothing). */
+  /** Draws one pixel per n×n block of screen pixels, shown as blocks (no smoothing); not kept for the tab (the toolbar's choice is). */
   set(factor: number): void;
   onChange(cb: (factor: Magnification) => void): () => void;
   /** The toolbar's choice ("Pixels ×n"). */
@@ -35,23 +35,24 @@ export function createMagnifier(renderer: WebGLRenderer, canvas: HTMLCanvasEleme
   for (const n of MAGNIFICATIONS) select.append(Object.assign(document.createElement('option'), { value: String(n), textContent: n === 1 ? '×1' : `×${n}` }));
   label.append(caption, select);
 
-  const apply = (n: Magnification, notify: boolean) => {
+  // Only the toolbar's choice is kept for the tab: a page's (a demo's magnification) is the demo's.
+  const apply = (n: Magnification, notify: boolean, keep: boolean) => {
     const changed = n !== factor;
+    if (keep) writeSession(STORE_KEY, n);
     factor = n;
     select.value = String(n);
     renderer.setPixelRatio(basePixelRatio / n);
     canvas.style.imageRendering = n > 1 ? 'pixelated' : '';
     canvas.classList.toggle('view-magnified', n > 1);
     if (!changed) return;
-    writeSession(STORE_KEY, n);
     resized();
     if (notify) for (const l of listeners) l(n);
   };
   const parse = (value: unknown): Magnification | null => (MAGNIFICATIONS as readonly number[]).includes(Number(value)) ? (Number(value) as Magnification) : null;
 
-  select.addEventListener('change', () => apply(parse(select.value) ?? 1, true));
+  select.addEventListener('change', () => apply(parse(select.value) ?? 1, true, true));
   const kept = parse(readSession(STORE_KEY));
-  if (kept && kept > 1) apply(kept, false);
+  if (kept && kept > 1) apply(kept, false, false);
 
   return {
     get factor() {
@@ -60,7 +61,7 @@ export function createMagnifier(renderer: WebGLRenderer, canvas: HTMLCanvasEleme
     set(n) {
       const f = parse(n);
       if (f === null) throw new RangeError(`magnifier: factor ${String(n)} is not one of ${MAGNIFICATIONS.join(', ')}`);
-      apply(f, true);
+      apply(f, true, false);
     },
     onChange(cb) {
       listeners.add(cb);
