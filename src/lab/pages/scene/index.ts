@@ -1,70 +1,25 @@
-import { renderedSignal } from '../../core/renderedSignal';
 import './scene.css';
-import type { DirectionalLight, Fog, Group, Light, Object3D, Scene, SpotLight } from 'three';
-import { SHADOW_BUDGET } from '../../../params/lighting';
+import type { Fog, Group } from 'three';
 import type { LabPage, PageContext } from '../../core/page';
-import { createPageState, type PageState } from '../../core/pageState';
-import { createSplitView, type SplitView } from '../../core/splitView';
+import { createPageState } from '../../core/pageState';
+import { renderedSignal } from '../../core/renderedSignal';
+import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
-import { createOrbitCamera } from '../../core/orbitCamera';
 import { AddedLights } from './addedLights';
+import { stateApplier } from './applyState';
+import { createSceneCamera } from './camera';
 import { drawFrame, type ViewMode } from './frame';
-import { MaterialSwitch, type ThreeKind } from './materials';
-import { loadModels } from './models';
+import { MaterialSwitch } from './materials';
+import { addModels } from './modelsInScene';
 import { createScenePanel } from './panel';
 import { presets } from './presets';
 import { Problems } from './problems';
-import { createProgramOverlay } from './programs';
+import { countLights, createProgramOverlay } from './programs';
 import { createStage } from './stage';
 import { SCENE_PAGE_SCHEMA } from './state';
 
 /** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame with the models loaded is drawn. */
 export const RENDERED_SIGNAL = 'scene';
-
-const LABELS: Record<ThreeKind, string> = { MeshPhongMaterial: 'three.js — MeshPhongMaterial', 'as loaded': 'three.js — as loaded (MeshStandardMaterial)' };
-const OURS_LABEL = "ours — PhongModelMaterial, brdf 'three'";
-
-function countLights(root: Object3D): number {
-  let n = 0;
-  root.traverse((o) => void ((o as Light).isLight && n++));
-  return n;
-}
-
-/** Pushes the page's state into the scene: which three material, added lights, shadows, fog, the split. */
-function applier(state: PageState, scene: Scene, fog: Fog, added: AddedLights, materials: MaterialSwitch, split: SplitView) {
-  return () => {
-    const v = state.values;
-    materials.three = v.three as ThreeKind;
-    for (const k of ['point', 'spot', 'dir'] as const) added.set(k, v[`add.${k}`] as number);
-    // The scene's own casters come first in the graph; added ones cast while our budget lasts.
-    let casters = 0;
-    scene.traverse((o) => {
-      const l = o as Partial<SpotLight & DirectionalLight>;
-      if (l.isSpotLight || l.isDirectionalLight) l.castShadow = !!v.shadows && casters++ < SHADOW_BUDGET.directionalAndSpot;
-    });
-    scene.fog = v.fog ? fog : null;
-    split.setEnabled(v.view === 'split');
-    split.setLabels(v.view === 'PhongModelMaterial' ? OURS_LABEL : LABELS[materials.three], OURS_LABEL);
-  };
-}
-
-/** Loads the models into the scene (converting their materials); resolves when done, failed or not. */
-async function addModels(scene: Scene, materials: MaterialSwitch, problems: Problems, alive: () => boolean): Promise<Group[]> {
-  try {
-    const { models, problems: failed } = await loadModels();
-    if (!alive()) return [];
-    for (const m of models) {
-      materials.add(m);
-      scene.add(m);
-    }
-    problems.set('models', failed);
-    problems.set('materials', materials.problems);
-    return models;
-  } catch (e) {
-    problems.set('models', [`The models did not load: ${(e as Error).message}`]);
-    return [];
-  }
-}
 
 function mount(ctx: PageContext): () => void {
   const rendered = renderedSignal(RENDERED_SIGNAL);
@@ -75,10 +30,7 @@ function mount(ctx: PageContext): () => void {
   const split = createSplitView(ctx.viewport);
   const overlay = createProgramOverlay(ctx.viewport);
   const unwatch = problems.watchShaders(view.renderer);
-  const { camera, orbit } = createOrbitCamera(view, { fov: 38, far: 80 });
-  camera.position.set(0.9, 2.3, 6.4);
-  orbit.target.set(0.1, 0.7, -0.2);
-  orbit.maxPolarAngle = Math.PI * 0.48;
+  const { camera, orbit } = createSceneCamera(view);
 
   const { scene, ground } = createStage(view.renderer);
   const added = new AddedLights();
@@ -86,7 +38,7 @@ function mount(ctx: PageContext): () => void {
   const materials = new MaterialSwitch();
   materials.add(ground);
   problems.set('materials', materials.problems);
-  const apply = applier(state, scene, scene.fog as Fog, added, materials, split);
+  const apply = stateApplier({ state, scene, fog: scene.fog as Fog, added, materials, split });
   const panel = createScenePanel(ctx.panel, state, () => (apply(), panel.refresh()));
   apply();
 

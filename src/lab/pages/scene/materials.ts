@@ -1,10 +1,9 @@
 import { MeshPhongMaterial, type Material, type Mesh, type Object3D } from 'three';
-import { convertToPhongModel, toPhongModel } from '../../../materials/convert/toPhongModel';
-import { phongParametersOf } from '../../../materials/convert/phongParameters';
+import { convertToPhongModel, PhongModelMaterial, toPhongModel } from '../../../index';
 
 /** Which material every mesh wears: three's (left of the divider) or ours (right). */
 export type Side = 'three' | 'ours';
-/** three's side: MeshPhongMaterial made from the model's material, or the loader's own. */
+/** three's side: MeshPhongMaterial with the parameters ours was given, or the loader's own. */
 export type ThreeKind = 'MeshPhongMaterial' | 'as loaded';
 
 type Slot = Material | Material[];
@@ -15,7 +14,7 @@ interface Entry {
   ours: Slot;
 }
 
-const each = (slot: Slot, f: (m: Material) => Material): Slot => (Array.isArray(slot) ? slot.map(f) : f(slot));
+const each = (slot: Slot, f: (m: Material, i: number) => Material): Slot => (Array.isArray(slot) ? slot.map(f) : f(slot, 0));
 const flat = (slot: Slot): Material[] => (Array.isArray(slot) ? slot : [slot]);
 const named = (m: Material) => `${m.type}${m.name ? ` "${m.name}"` : ''}`;
 
@@ -23,7 +22,9 @@ const named = (m: Material) => `${m.type}${m.name ? ` "${m.name}"` : ''}`;
  * The page's one switch: every mesh of the scene carries three's material and ours, and
  * `use` puts one or the other on all of them. Ours comes from convertToPhongModel — the
  * drop-in a user writes — with brdf 'three'; where that throws, each material is converted
- * on its own and one that still fails keeps three's (and is reported).
+ * on its own and one that still fails keeps the loader's (and is reported). three's
+ * MeshPhongMaterial is made from ours by three's own MeshPhongMaterial.copy: ours carries
+ * every MeshPhongMaterial parameter under three's name, so copy reads them all.
  */
 export class MaterialSwitch {
   private readonly entries: Entry[] = [];
@@ -37,17 +38,17 @@ export class MaterialSwitch {
     const meshes: Mesh[] = [];
     root.traverse((o) => void ((o as Mesh).isMesh && meshes.push(o as Mesh)));
     const loaded = meshes.map((m) => m.material as Slot);
+    const ours = this.convert(root, meshes, loaded);
     const phongs = new Map<Material, Material>();
-    const phong = loaded.map((slot) => each(slot, (m) => this.phongOf(m, phongs)));
-    const ours = this.convert(root, meshes, loaded, (m) => phongs.get(m) ?? m);
+    const phong = ours.map((slot, i) => each(slot, (m, k) => this.phongOf(m, flat(loaded[i])[k], phongs)));
     meshes.forEach((mesh, i) => {
       this.entries.push({ mesh, loaded: loaded[i], phong: phong[i], ours: ours[i] });
       mesh.material = phong[i];
     });
   }
 
-  /** convertToPhongModel on the tree; if it throws, material by material, keeping `fallback(m)` for those that fail. */
-  private convert(root: Object3D, meshes: Mesh[], loaded: Slot[], fallback: (m: Material) => Material): Slot[] {
+  /** convertToPhongModel on the tree; if it throws, material by material, keeping the loader's for those that fail. */
+  private convert(root: Object3D, meshes: Mesh[], loaded: Slot[]): Slot[] {
     try {
       convertToPhongModel(root, { brdf: 'three' });
       const ours = meshes.map((m) => m.material as Slot);
@@ -56,13 +57,13 @@ export class MaterialSwitch {
     } catch (e) {
       const before = this.failures.size;
       const done = new Map<Material, Material>();
-      const ours = loaded.map((slot) => each(slot, (m) => this.convertOne(m, done, fallback)));
+      const ours = loaded.map((slot) => each(slot, (m) => this.convertOne(m, done)));
       if (this.failures.size === before) this.fail(`convertToPhongModel threw: ${(e as Error).message}`, root.name || root.type);
       return ours;
     }
   }
 
-  private convertOne(m: Material, done: Map<Material, Material>, fallback: (m: Material) => Material): Material {
+  private convertOne(m: Material, done: Map<Material, Material>): Material {
     let c = done.get(m);
     if (c) return c;
     try {
@@ -70,7 +71,7 @@ export class MaterialSwitch {
       this.made.add(c);
     } catch (e) {
       this.fail(`toPhongModel threw: ${(e as Error).message}`, named(m));
-      c = fallback(m);
+      c = m;
     }
     done.set(m, c);
     return c;
@@ -86,25 +87,23 @@ export class MaterialSwitch {
       const counts = new Map<string, number>();
       for (const w of who) counts.set(w, (counts.get(w) ?? 0) + 1);
       const names = [...counts].map(([w, n]) => (n > 1 ? `${w} ×${n}` : w));
-      return `${message} — for ${names.join(', ')}; those meshes keep three's MeshPhongMaterial on our side.`;
+      return `${message} — for ${names.join(', ')}; those meshes keep the loader's material.`;
     });
   }
 
-  /** three's MeshPhongMaterial with the same parameters ours was given (phongParametersOf). */
-  private phongOf(m: Material, done: Map<Material, Material>): Material {
-    let p = done.get(m);
+  /** three's MeshPhongMaterial with the parameters ours was given: the loader's own if it is one, else copied from ours. */
+  private phongOf(ours: Material, loaded: Material, done: Map<Material, Material>): Material {
+    let p = done.get(ours);
     if (p) return p;
-    if ((m as MeshPhongMaterial).isMeshPhongMaterial) p = m;
-    else {
-      try {
-        p = new MeshPhongMaterial(phongParametersOf(m) as ConstructorParameters<typeof MeshPhongMaterial>[0]);
-        this.made.add(p);
-      } catch (e) {
-        this.fail(`No MeshPhongMaterial could be made: ${(e as Error).message}`, named(m));
-        p = m;
-      }
+    if ((loaded as MeshPhongMaterial).isMeshPhongMaterial) p = loaded;
+    else if (ours instanceof PhongModelMaterial) {
+      p = new MeshPhongMaterial().copy(ours as unknown as MeshPhongMaterial);
+      this.made.add(p);
+    } else {
+      this.fail('No MeshPhongMaterial could be made (ours did not convert)', named(loaded));
+      p = loaded;
     }
-    done.set(m, p);
+    done.set(ours, p);
     return p;
   }
 

@@ -1,7 +1,7 @@
 import type GUI from 'lil-gui';
 import { addSchemaControls, createPanel } from '../../core/controls';
 import type { PageState } from '../../core/pageState';
-import { SHADOW_BUDGET } from '../../../params/lighting';
+import { SHADOW_BUDGET } from '../../../index';
 import { MAX_ADDED, SCENE_PAGE_SCHEMA, type AddedKind } from './state';
 
 const KINDS: { kind: AddedKind; label: string; note: string }[] = [

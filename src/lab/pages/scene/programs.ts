@@ -1,4 +1,11 @@
-import type { Material, WebGLRenderer } from 'three';
+import type { Light, Material, Object3D, WebGLRenderer } from 'three';
+
+/** The lights under `root` (the overlay names their number beside the programs). */
+export function countLights(root: Object3D): number {
+  let n = 0;
+  root.traverse((o) => void ((o as Light).isLight && n++));
+  return n;
+}
 
 /**
  * The programs three compiled for a set of materials: each material's cached programs

@@ -1,10 +1,10 @@
-import type { Schema } from '../../../params/schema';
+import type { Schema } from '../../../index';
 
 /** Most lights of each kind the buttons add (a PhongModelMaterial takes MAX_LIGHTS in all). */
 export const MAX_ADDED = 4;
 
 const added = (kind: string, doc: string) =>
-  ({ type: 'number', integer: true, default: 0, min: 0, max: MAX_ADDED, group: 'Lights', doc: `${doc} Each new light setup costs three new programs; ours compiles none.` }) as const;
+  ({ type: 'number', integer: true, default: 0, min: 0, max: MAX_ADDED, group: 'Lights', label: `added ${kind} lights`, doc: `${doc} Each new light setup costs three new programs; ours compiles none.` }) as const;
 
 /** The Scene page's settings: what each half shows, and the lights added by its buttons. */
 export const SCENE_PAGE_SCHEMA = {
@@ -13,6 +13,7 @@ export const SCENE_PAGE_SCHEMA = {
     values: ['split', 'three.js', 'PhongModelMaterial'],
     default: 'split',
     group: 'View',
+    label: 'show',
     doc: "Every mesh with three's material (left of the divider) and with ours (right), or the whole view with one of them.",
   },
   three: {
@@ -20,11 +21,12 @@ export const SCENE_PAGE_SCHEMA = {
     values: ['MeshPhongMaterial', 'as loaded'],
     default: 'MeshPhongMaterial',
     group: 'View',
+    label: "three's side",
     doc: "three's side: MeshPhongMaterial made from the model's material (what ours is converted from), or the glTF loader's own MeshStandardMaterial.",
   },
-  shadows: { type: 'boolean', default: true, group: 'World', doc: 'The directional and spot lights cast shadows (castShadow; renderer.shadowMap stays enabled).' },
-  fog: { type: 'boolean', default: true, group: 'World', doc: 'scene.fog: linear fog towards the background colour.' },
-  turntable: { type: 'boolean', default: false, group: 'World', doc: 'Turn the models slowly.' },
+  shadows: { type: 'boolean', default: true, group: 'World', label: 'shadows', doc: 'The directional and spot lights cast shadows (castShadow; renderer.shadowMap stays enabled).' },
+  fog: { type: 'boolean', default: true, group: 'World', label: 'fog', doc: 'scene.fog: linear fog towards the background colour.' },
+  turntable: { type: 'boolean', default: false, group: 'World', label: 'turn the models', doc: 'Turn the models slowly.' },
   'add.point': added('point', 'Point lights added by “Add point light”.'),
   'add.spot': added('spot', 'Spot lights with shadows added by “Add spot light”.'),
   'add.dir': added('dir', 'Directional lights with shadows added by “Add directional light”.'),
