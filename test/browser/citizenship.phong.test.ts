@@ -6,7 +6,7 @@
 // ours; test/browser/page/scenes/citizenship.ts) and compares the two pictures.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
-import { expectSamePixels, TIGHT_MAX, type Expectation, type Pair } from './lighting/pixelStats';
+import { expectSamePixels, type Expectation, type Pair } from './lighting/pixelStats';
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -22,12 +22,16 @@ async function pair(args: Record<string, unknown>, withControl: boolean): Promis
 function cases(list: [title: string, name: string, e: Expectation][]) {
   for (const [title, name, e] of list) {
     it(title, async () => {
-      expectSamePixels(name, await pair({ case: name }, e.effect !== undefined), e);
+      expectSamePixels(name, await pair({ case: name }, e.effect !== undefined), { max: PHONG_MAX, ...e });
     });
   }
 }
 
-const tight = (effect?: Expectation['effect']): Expectation => ({ max: TIGHT_MAX, effect });
+// Every case bounds the worst pixel. Measured: max ≤ 1/255 in all 48 cases, the hard-edged ones
+// too (clipping, shadows, alpha test and hash, wireframe): both materials run three's own
+// chunks for those features, so their edges fall on the same pixels.
+const PHONG_MAX = 2;
+const tight = (effect?: Expectation['effect']): Expectation => ({ max: PHONG_MAX, effect });
 const changes = (fraction = 0.02, over = 8) => ({ over, fraction });
 
 describe('plain parameters', () => {
@@ -73,7 +77,7 @@ describe('received shadows', () => {
       const unsupported = light === 'point' && type === 'vsm';
       it(`${lightName[light]} under ${typeName[type]}${shown ? ` (shadow ${shown})` : ''}${unsupported ? ' — three: not supported, compared anyway' : ''}`, async () => {
         const args = { case: 'shadow', light, type, ...p };
-        expectSamePixels(`shadow ${light} ${type}`, await pair(args, !unsupported), unsupported ? {} : { effect: changes(0.02) });
+        expectSamePixels(`shadow ${light} ${type}`, await pair(args, !unsupported), unsupported ? { max: PHONG_MAX } : { max: PHONG_MAX, effect: changes(0.02) });
       });
     }
   }
@@ -122,6 +126,6 @@ describe('logarithmicDepthBuffer', () => {
   it('ours and three’s meshes in front of each other (and cutting through each other) draw as the all-three scene', async () => {
     const out = await h.call<{ allThree: EncodedPixels; mixed: EncodedPixels; logarithmic: boolean }>('citizenshipLogDepth');
     expect(out.logarithmic, 'the renderer has a logarithmic depth buffer').toBe(true);
-    expectSamePixels('logarithmicDepthBuffer', { three: out.allThree, ours: out.mixed }, { coverage: 0.9 });
+    expectSamePixels('logarithmicDepthBuffer', { three: out.allThree, ours: out.mixed }, { max: PHONG_MAX, coverage: 0.9 });
   });
 });

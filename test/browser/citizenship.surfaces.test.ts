@@ -6,14 +6,14 @@
 // that texture as map — the 'none' cases check it without any feature. Not to the last pixel:
 // at a square's edge, floor(u·8) in the shader and the sampler's nearest texel may disagree for
 // a pixel whose centre lies within rounding of the edge (a couple of pixels in 47 000 here),
-// so the max is not bounded for the pattern; p99 and the 0.1% over 24/255 are. Fog is also
+// so the max is not bounded for the pattern; p99, p99.9 and the 0.1% over 24/255 are. Fog is also
 // checked to the pixel on a flat-coloured pattern against three's formula (last describe).
 // Clipping planes are given as properties (material.clippingPlanes = …), as with any
 // THREE.Material. Scenes: test/browser/page/scenes/citizenshipSurfaces.ts.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Color, PerspectiveCamera, Vector3 } from 'three';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
-import { expectSamePixels, P99, OVER24, TIGHT_MAX, type Expectation, type Pair } from './lighting/pixelStats';
+import { expectSamePixels, P99, OVER24, type Expectation, type Pair } from './lighting/pixelStats';
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -37,22 +37,26 @@ const COMBOS: [Subject, boolean][] = [
   ['pattern', true],
 ];
 
+// Measured: TextureMaterial's max ≤ 1/255 in every case; the pattern's p99.9 ≤ 1/255, its
+// max up to 190/255 (a handful of the checker's edge pixels in 47 000, see the top), so the
+// pattern's worst pixels are bounded by the p99.9 (P999) and the 0.1% over 24/255.
+const TEXTURE_MAX = 2;
+
 function surfaceCase(title: string, subject: Subject, lit: boolean, args: Record<string, unknown>, e: Expectation) {
-  // (see the top: the checker's edge pixels may go either way)
-  if (subject === 'pattern') e = { ...e, max: undefined };
+  e = { ...e, max: subject === 'pattern' ? undefined : TEXTURE_MAX };
   it(title, async () => {
     expectSamePixels(`${subject}${lit ? ' lit' : ''} ${JSON.stringify(args)}`, await surface({ subject, lit, ...args }, e.effect !== undefined), e);
   });
 }
 
 describe('without any feature (the premise of the comparisons below)', () => {
-  for (const [subject, lit] of COMBOS) surfaceCase(`${label(subject, lit)}`, subject, lit, { feature: 'none' }, { max: TIGHT_MAX });
+  for (const [subject, lit] of COMBOS) surfaceCase(`${label(subject, lit)}`, subject, lit, { feature: 'none' }, {});
 });
 
 describe('fog (material.fog left at its default)', () => {
   for (const [subject, lit] of COMBOS) {
-    surfaceCase(`THREE.Fog: ${label(subject, lit)}`, subject, lit, { feature: 'fog' }, { max: TIGHT_MAX, effect: { over: 8, fraction: 0.2 } });
-    surfaceCase(`THREE.FogExp2: ${label(subject, lit)}`, subject, lit, { feature: 'fogExp2' }, { max: TIGHT_MAX, effect: { over: 8, fraction: 0.2 } });
+    surfaceCase(`THREE.Fog: ${label(subject, lit)}`, subject, lit, { feature: 'fog' }, { effect: { over: 8, fraction: 0.2 } });
+    surfaceCase(`THREE.FogExp2: ${label(subject, lit)}`, subject, lit, { feature: 'fogExp2' }, { effect: { over: 8, fraction: 0.2 } });
   }
 });
 
@@ -76,7 +80,7 @@ describe('received shadows (the floor receives a sphere’s shadow)', () => {
   surfaceCase(`PointLight, PCFShadowMap: ${label('pattern', true)}`, 'pattern', true, { feature: 'shadow', shadowType: 'pcf', shadowLight: 'point' }, { effect: { over: 8, fraction: 0.01 } });
   // MeshBasicMaterial receives no shadows: neither may the unlit materials.
   for (const subject of ['texture', 'pattern'] as const) {
-    surfaceCase(`unlit, no shadow received (as MeshBasicMaterial): ${label(subject, false)}`, subject, false, { feature: 'shadow', shadowType: 'pcf' }, { max: TIGHT_MAX });
+    surfaceCase(`unlit, no shadow received (as MeshBasicMaterial): ${label(subject, false)}`, subject, false, { feature: 'shadow', shadowType: 'pcf' }, {});
   }
 });
 
@@ -164,7 +168,8 @@ describe('a flat-coloured PatternMaterial (color1 = color2) under fog, against t
         expect(maxFactor, 'the fog is thick somewhere').toBeGreaterThan(0.5);
         expect(p99, `p99 ≤ ${P99}`).toBeLessThanOrEqual(P99);
         expect(over24).toBeLessThanOrEqual(OVER24);
-        expect(max, `max ≤ ${TIGHT_MAX}`).toBeLessThanOrEqual(TIGHT_MAX);
+        // measured: max 1/255 in all four (the render rounds; three's formula is exact)
+        expect(max, 'max ≤ 2/255').toBeLessThanOrEqual(2);
       });
     }
   }

@@ -21,8 +21,8 @@ describe("fog and clipping under Gouraud shading (shading: 'vertex')", () => {
   for (const [name, a] of cases) {
     it(`${name}, as on MeshPhongMaterial`, async () => {
       const control = await draw('three', { fog: 'none', clip: 'none' });
-      // measured: max 1/255 in every case
-      expectSamePixels(`vertex shading, ${name}`, { three: await draw('three', a), ours: await draw('ours', a), control }, { max: 32, effect: { over: 8, fraction: 0.02 } });
+      // measured: max 1/255 in every case (p99.9 ≤ 1)
+      expectSamePixels(`vertex shading, ${name}`, { three: await draw('three', a), ours: await draw('ours', a), control }, { max: 2, effect: { over: 8, fraction: 0.02 } });
     });
   }
 });

@@ -22,6 +22,8 @@ describe('Gouraud shading receives shadows', () => {
     console.log(`[gouraud shadow] vertex against fragment: ${formatStats(s)}`);
     expect(s.p99, formatStats(s)).toBeLessThanOrEqual(3);
     expect(s.fractionOver(24), formatStats(s)).toBeLessThanOrEqual(0.002);
-    expect(s.max, formatStats(s)).toBeLessThanOrEqual(64);
+    // measured: p99.9 19/255, max 44/255 (a few pixels of the shadow's edge, a vertex apart)
+    expect(s.p999, formatStats(s)).toBeLessThanOrEqual(24);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(48);
   });
 });

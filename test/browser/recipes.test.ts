@@ -16,7 +16,8 @@ describe('onBeforeCompile recipes on three’s #include hook points', () => {
   for (const recipe of ['tint', 'inflate', 'wobble', 'invertOutput', 'flatNormal']) {
     it(`"${recipe}" draws as on MeshPhongMaterial`, async () => {
       const control = await draw('three', null);
-      expectSamePixels(recipe, { three: await draw('three', recipe), ours: await draw('ours', recipe), control }, { max: 32, effect: { over: 8, fraction: 0.02 } });
+      // measured: max 0/255 for every recipe (the same shader code, chunk for chunk)
+      expectSamePixels(recipe, { three: await draw('three', recipe), ours: await draw('ours', recipe), control }, { max: 1, effect: { over: 8, fraction: 0.02 } });
     });
   }
 });

@@ -13,6 +13,8 @@ export interface PixelStats {
   coverage: number;
   /** 99th percentile of the per-pixel difference, /255. */
   p99: number;
+  /** 99.9th percentile of the per-pixel difference, /255: the worst pixel but for one in a thousand. */
+  p999: number;
   /** Fraction of compared pixels whose difference is over 24/255. */
   over24: number;
   /** Largest per-pixel difference, /255. */
@@ -67,22 +69,21 @@ export function pixelStats(a: Pixels, b: Pixels, options: { clear?: [number, num
       break;
     }
   }
-  // Smallest value v with at least 99% of the compared pixels at or below it.
-  let p99 = 0;
-  let acc = 0;
-  for (let v = 0; v < 256; v++) {
-    acc += histogram[v];
-    if (acc >= 0.99 * compared) {
-      p99 = v;
-      break;
+  // Smallest value v with at least that fraction of the compared pixels at or below it.
+  const percentile = (fraction: number): number => {
+    let acc = 0;
+    for (let v = 0; v < 256; v++) {
+      acc += histogram[v];
+      if (acc >= fraction * compared) return v;
     }
-  }
-  return { compared, coverage: compared / d.length, p99, over24: over(24), max, mean: compared ? sum / compared : 0, fractionOver: over };
+    return 255;
+  };
+  return { compared, coverage: compared / d.length, p99: percentile(0.99), p999: percentile(0.999), over24: over(24), max, mean: compared ? sum / compared : 0, fractionOver: over };
 }
 
 /** One line for a report: p99, the fraction over 24/255, the max and how much was compared. */
 export function formatStats(s: PixelStats): string {
-  return `p99 ${s.p99}/255, >24/255 ${(s.over24 * 100).toFixed(3)}%, max ${s.max}/255, mean ${s.mean.toFixed(3)}, compared ${s.compared} px (${(s.coverage * 100).toFixed(1)}%)`;
+  return `p99 ${s.p99}/255, p99.9 ${s.p999}/255, >24/255 ${(s.over24 * 100).toFixed(3)}%, max ${s.max}/255, mean ${s.mean.toFixed(3)}, compared ${s.compared} px (${(s.coverage * 100).toFixed(1)}%)`;
 }
 
 // ---- the citizenship tests' expectation (test/browser/citizenship*.test.ts)
@@ -94,6 +95,9 @@ export function formatStats(s: PixelStats): string {
 export const P99 = 3;
 export const OVER24 = 0.001;
 export const TIGHT_MAX = 32;
+// And always the worst pixel but one in a thousand (p99.9), so no case leaves its worst
+// pixels unbounded: measured ≤ 1/255 in every citizenship, Gouraud and recipe case.
+export const P999 = 2;
 
 export interface Pair {
   three: EncodedPixels;
@@ -104,6 +108,8 @@ export interface Pair {
 export interface Expectation {
   /** Bound on the max (/255), where it is naturally tight. */
   max?: number;
+  /** Bound on the 99.9th percentile (/255); P999 unless given. */
+  p999?: number;
   /**
    * The feature changes three's own picture: against three's scene without it, more than
    * `fraction` of the pixels differ by more than `over`/255 (else the case would prove nothing).
@@ -128,6 +134,7 @@ export function expectSamePixels(label: string, pair: Pair, e: Expectation = {})
   if (effect && e.effect) expect(effect.fractionOver(e.effect.over), `${label}: the feature changes three's picture`).toBeGreaterThan(e.effect.fraction);
   expect(s.p99, `${label}: p99 ≤ ${P99}/255 (${formatStats(s)})`).toBeLessThanOrEqual(P99);
   expect(s.over24, `${label}: ≤ ${OVER24 * 100}% of pixels over 24/255 (${formatStats(s)})`).toBeLessThanOrEqual(OVER24);
+  expect(s.p999, `${label}: p99.9 ≤ ${e.p999 ?? P999}/255 (${formatStats(s)})`).toBeLessThanOrEqual(e.p999 ?? P999);
   if (e.max !== undefined) expect(s.max, `${label}: max ≤ ${e.max}/255 (${formatStats(s)})`).toBeLessThanOrEqual(e.max);
   return s;
 }
