@@ -261,6 +261,27 @@ describe('the Procedural page', () => {
     await page.selectOption('.view-magnifier select', '1');
     expect(lab.errors).toEqual([]);
   });
+
+  it('the wheel, + / − and the page\'s zoom setting are one value', async () => {
+    const page = lab.page;
+    await open(page, 'procedural', {});
+    const zoomInUrl = () => page.evaluate(() => new URLSearchParams(location.hash.split('?')[1] ?? '').get('zoom'));
+    const box = (await page.locator('.lab-viewport canvas').boundingBox())!;
+    const before = await drawn(page);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.wheel(0, -100); // one notch towards the screen: a quarter of a log2 step
+    await expect.poll(zoomInUrl).toBe('0.25');
+    expect(maxDiff(before, await drawn(page)), 'the picture is magnified').toBeGreaterThan(40);
+    await page.focus('.lab-viewport canvas');
+    await press(page, '+');
+    await expect.poll(zoomInUrl).toBe('0.5');
+    await press(page, '-', 3);
+    await expect.poll(zoomInUrl).toBe('-0.25');
+    await press(page, 'r');
+    await expect.poll(zoomInUrl).toBe(null); // back to the default, which the URL leaves out
+    expect(maxDiff(before, await drawn(page))).toBeLessThanOrEqual(2);
+    expect(lab.errors).toEqual([]);
+  });
 });
 
 describe('layouts (a page with only the view modules)', () => {
