@@ -78,7 +78,10 @@ export function createCodeEditor(parent: HTMLElement, opts: CodeEditorOptions): 
         inlineMessages,
         EditorState.tabSize.of(2),
         keymap.of([{ key: 'Mod-Enter', preventDefault: true, run: () => (opts.onRun?.(), true) }, ...defaultKeymap, ...historyKeymap, indentWithTab]),
-        EditorView.contentAttributes.of({ 'aria-label': opts.ariaLabel, spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off' }),
+        // CodeMirror rewrites its root's class list on updates: the class is given as an attribute it keeps.
+        EditorView.editorAttributes.of({ class: 'lab-code-editor' }),
+        // tabindex: the content is focusable already (contenteditable); said explicitly, axe sees its scroller is keyboard-reachable.
+        EditorView.contentAttributes.of({ 'aria-label': opts.ariaLabel, spellcheck: 'false', autocapitalize: 'off', autocorrect: 'off', tabindex: '0' }),
         EditorView.theme({ '.cm-scroller': { minHeight: `calc(${minLines} * 1.5em + 8px)` } }),
         EditorView.updateListener.of((u) => {
           if (u.docChanged && !silent) opts.onChange?.(u.state.doc.toString());
@@ -86,7 +89,6 @@ export function createCodeEditor(parent: HTMLElement, opts: CodeEditorOptions): 
       ],
     }),
   });
-  view.dom.classList.add('lab-code-editor');
 
   const toDiagnostic = (d: EditorDiagnostic): Diagnostic => {
     const doc = view.state.doc;
