@@ -1,0 +1,56 @@
+import { describe, expect, it } from 'vitest';
+import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
+import { attachShaderOverride } from '../../src/lab/pages/editor/shaderHook';
+
+// three calls onBeforeCompile with the program's parameters (fragmentShader as the material
+// holds it) and keys its program cache by customProgramCacheKey; here we call them as three does.
+const compileWith = (m: PhongModelMaterial) => {
+  const shader = { vertexShader: m.vertexShader, fragmentShader: m.fragmentShader, uniforms: m.uniforms };
+  m.onBeforeCompile(shader as never, null as never);
+  return shader;
+};
+
+describe('the Shader editor edits a library material through three’s hooks', () => {
+  it('the edit reaches the program, the material’s own shader is untouched, and each edit is its own program', () => {
+    const m = new PhongModelMaterial();
+    const own = m.fragmentShader;
+    const hook = attachShaderOverride(m);
+    const keyBefore = m.customProgramCacheKey();
+    const edited = hook.base('fragment').replace('void main() {', '// edited\nvoid main() {');
+    expect(edited).not.toBe(hook.base('fragment'));
+    const version = m.version;
+    hook.set('fragment', edited);
+    expect(m.version).toBeGreaterThan(version); // needsUpdate: three asks for the program again
+    expect(m.fragmentShader).toBe(own);
+    const shader = compileWith(m);
+    expect(shader.fragmentShader).toContain('// edited');
+    expect(shader.fragmentShader.startsWith('#line 1\n')).toBe(true);
+    expect(shader.vertexShader).toBe(m.vertexShader);
+    const keyEdited = m.customProgramCacheKey();
+    expect(keyEdited).not.toBe(keyBefore);
+    hook.set('fragment', edited.replace('// edited', '// edited again'));
+    expect(m.customProgramCacheKey()).not.toBe(keyEdited);
+  });
+
+  it('going back to the base, or the material regenerating its shader, compiles the material’s own', () => {
+    const m = new PhongModelMaterial();
+    const hook = attachShaderOverride(m);
+    const key = m.customProgramCacheKey();
+    hook.set('fragment', hook.base('fragment') + '\n// x');
+    hook.set('fragment', hook.base('fragment'));
+    expect(m.customProgramCacheKey()).toBe(key);
+    expect(compileWith(m).fragmentShader).toBe(m.fragmentShader);
+    hook.set('fragment', hook.base('fragment') + '\n// x');
+    m.fragmentShader += '\n// the material changed its own source';
+    expect(compileWith(m).fragmentShader).toBe(m.fragmentShader);
+  });
+
+  it('detach gives the material its own hooks back', () => {
+    const m = new PhongModelMaterial();
+    const { onBeforeCompile, customProgramCacheKey } = m;
+    const hook = attachShaderOverride(m);
+    hook.detach();
+    expect(m.onBeforeCompile).toBe(onBeforeCompile);
+    expect(m.customProgramCacheKey).toBe(customProgramCacheKey);
+  });
+});
