@@ -23,7 +23,9 @@ const GOURAUD = presets.find((p) => p.id === 'gouraud')!;
 async function show(page: Page, hash: string, id = 'lighting'): Promise<void> {
   await page.evaluate((h) => {
     delete document.body.dataset.rendered;
-    location.hash = h;
+    // The same link again (as a student reopens it): the browser fires no hashchange by itself.
+    if (decodeURIComponent(location.hash) === decodeURIComponent(h)) dispatchEvent(new HashChangeEvent('hashchange'));
+    else location.hash = h;
   }, hash);
   await page.waitForFunction((pid) => document.body.dataset.rendered === pid, id, { timeout: 120_000 });
 }

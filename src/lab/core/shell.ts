@@ -61,6 +61,7 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     if (!page) return;
     unmount?.();
     unmount = null;
+    ownHash = ''; // a link the page wrote before is a navigation again once the route changed
     dom.viewport.replaceChildren();
     dom.panel.replaceChildren();
     report([]);
