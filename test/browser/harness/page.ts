@@ -24,6 +24,9 @@ export interface HarnessPage {
   close(): Promise<void>;
 }
 
+/** How long a page may take to start: the first load transforms every module (Vite, cold). */
+const START_TIMEOUT = 180_000;
+
 /**
  * Opens the harness page (test/browser/page) in the shared Chromium. Fails, never
  * skips, when the page cannot get a WebGL2 context.
@@ -33,8 +36,10 @@ export async function openHarness(path = '/test/browser/page/index.html'): Promi
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(inject('baseURL') + path);
-  await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: 60_000 }).catch(() => {
+  // Not the 'load' event: a cold Vite server's first transform of every module can outlast
+  // its 30 s default on a busy machine; the page's own ready flag is what counts.
+  await page.goto(inject('baseURL') + path, { waitUntil: 'commit', timeout: START_TIMEOUT });
+  await page.waitForFunction(() => (window as unknown as { sl?: { ready: boolean } }).sl?.ready === true, null, { timeout: START_TIMEOUT }).catch(() => {
     throw new Error(`harness page did not start: ${errors.join('; ') || 'no error reported'}`);
   });
   const webgl2 = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
@@ -60,8 +65,8 @@ export async function openLab(hash: string, size = { width: 1280, height: 800 })
   const page = await browser.newPage({ viewport: size });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`);
-  await page.waitForSelector('.lab-viewport canvas', { timeout: 60_000 });
+  await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`, { waitUntil: 'commit', timeout: START_TIMEOUT });
+  await page.waitForSelector('.lab-viewport canvas', { timeout: START_TIMEOUT });
   const webgl2 = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
   if (!webgl2) throw new Error('Chromium gave no WebGL2 context: the lab needs WebGL2.');
   return { page, browser, errors, close: () => browser.close() };
