@@ -21,6 +21,24 @@ function toControl(spec: ParamSpec, value: unknown): unknown {
   return value;
 }
 
+/** The lil-gui controller for one option's type; numbers get a slider where a range is known. */
+function addControl(folder: GUI, proxy: Record<string, unknown>, name: string, spec: ParamSpec): Controller {
+  switch (spec.type) {
+    case 'color':
+      return folder.addColor(proxy, name);
+    case 'enum':
+      return folder.add(proxy, name, [...spec.values]);
+    case 'number': {
+      // lil-gui sliders are linear; options that span decades get a number box and a linear slider.
+      const lo = spec.ui?.min ?? spec.min;
+      const hi = spec.ui?.max ?? spec.max;
+      return lo !== undefined && hi !== undefined ? folder.add(proxy, name, lo, hi, spec.ui?.step ?? (spec.integer ? 1 : undefined)) : folder.add(proxy, name);
+    }
+    default:
+      return folder.add(proxy, name);
+  }
+}
+
 /**
  * lil-gui controls for every option of a schema that has a control form (texture and
  * list options are left to the page). Folders follow the schema's `group`; labels,
@@ -53,25 +71,7 @@ export function addSchemaControls(
     if (spec.type === 'texture' || spec.type === 'list' || spec.type === 'vector3' || spec.type === 'text') continue;
     proxy[name] = toControl(spec, values[name]);
     const folder = folderFor(spec.group);
-    let c: Controller;
-    switch (spec.type) {
-      case 'color':
-        c = folder.addColor(proxy, name);
-        break;
-      case 'enum':
-        c = folder.add(proxy, name, [...spec.values]);
-        break;
-      case 'boolean':
-        c = folder.add(proxy, name);
-        break;
-      case 'number': {
-        // lil-gui sliders are linear; options that span decades get a number box and a linear slider.
-        const lo = spec.ui?.min ?? spec.min;
-        const hi = spec.ui?.max ?? spec.max;
-        c = lo !== undefined && hi !== undefined ? folder.add(proxy, name, lo, hi, spec.ui?.step ?? (spec.integer ? 1 : undefined)) : folder.add(proxy, name);
-        break;
-      }
-    }
+    const c = addControl(folder, proxy, name, spec);
     lastGood[name] = proxy[name];
     c.onChange((v: unknown) => {
       if (onChange(name, v) === false) {
