@@ -34,7 +34,7 @@ async function show(page: Page, hash: string, id = 'lighting'): Promise<void> {
 const frames = (page: Page) => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 const picture = async (page: Page) => {
   await frames(page);
-  return PNG.sync.read(await page.locator('.lab-viewport canvas').first().screenshot());
+  return PNG.sync.read(await page.locator('.lab-viewport').screenshot());
 };
 const hash = (page: Page) => page.evaluate(() => decodeURIComponent(location.hash));
 const control = (page: Page, option: string) => page.locator(`.lab-panel .lil-controller[data-option="${option}"]`);

@@ -49,7 +49,6 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
   }
 
   let unmount: (() => void) | null = null;
-  let ownHash = '';
   const report = (messages: string[]) => {
     dom.status.replaceChildren(...messages.map((m) => el('div', 'lab-status-error', m)));
     dom.status.classList.toggle('has-errors', messages.length > 0);
@@ -61,7 +60,6 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     if (!page) return;
     unmount?.();
     unmount = null;
-    ownHash = ''; // a link the page wrote before is a navigation again once the route changed
     dom.viewport.replaceChildren();
     dom.panel.replaceChildren();
     report([]);
@@ -89,8 +87,8 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
         // `demo` first, so a link reads as the demo and what was changed in it.
         const ordered = new URLSearchParams(link.preset ? { demo: link.preset.id } : {});
         for (const [k, v] of q) if (k !== 'demo') ordered.set(k, v);
-        ownHash = hashOf(page, ordered);
-        history.replaceState(null, '', ownHash);
+        // replaceState fires no hashchange: the page is not remounted by its own writes.
+        history.replaceState(null, '', hashOf(page, ordered));
         shellProblems = [];
         describe(dom, page, link.preset, isModified(ordered));
       },
@@ -113,9 +111,6 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     if (!chosen) location.hash = hashOf(page, preset ? withoutDemo(parseHash().query, preset) : parseHash().query);
     else location.hash = hashOf(page, new URLSearchParams({ demo: chosen.id }));
   });
-  window.addEventListener('hashchange', () => {
-    if (location.hash === ownHash) return;
-    mount();
-  });
+  window.addEventListener('hashchange', mount);
   mount();
 }
