@@ -59,7 +59,8 @@ describe("brdf 'three': MeshPhongMaterial's maths, and Phong's lobe given the sa
       expect(c.compared).toBeGreaterThan(8000);
       expect(c.range).toBeGreaterThan(30);
       expect(c.withinFraction, `within 2/255 (worst ${c.worst}/255)`).toBeGreaterThanOrEqual(0.99);
-      expect(c.worst).toBeLessThanOrEqual(4);
+      // measured: worst 1/255 for both models
+      expect(c.worst, 'worst pixel, /255').toBeLessThanOrEqual(2);
     });
   }
 });

@@ -15,7 +15,7 @@ beforeAll(async () => {
 });
 afterAll(async () => h?.close());
 
-// As the lighting tests: within 2/255 on ≥ 99% of the sphere's interior, no pixel past 3/255
+// As the lighting tests: within 2/255 on ≥ 99% of the sphere's interior, no pixel past 2/255
 // (measured: every pixel within 2/255, worst 2). Against PhongModelMaterial: worst 1/255 (measured:
 // 1/255, on 5 of 65536 pixels).
 const spec: LightingSceneSpec = {
@@ -36,7 +36,7 @@ describe('a ShaderMaterial of your own, from the library’s chunks', () => {
     expect(c.compared, 'enough interior pixels to judge').toBeGreaterThan(15000);
     expect(c.range, 'the reference image is not flat').toBeGreaterThan(30);
     expect(c.withinFraction, `within 2/255 (worst ${c.worst}/255)`).toBeGreaterThanOrEqual(0.99);
-    expect(c.worst).toBeLessThanOrEqual(3);
+    expect(c.worst, 'worst pixel, /255').toBeLessThanOrEqual(2);
   });
 
   it('draws what PhongModelMaterial draws in the same configuration', async () => {

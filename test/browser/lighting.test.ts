@@ -4,11 +4,12 @@ import { compare, diffImages } from './lighting/compare';
 import { fragmentReference, vertexReference } from './lighting/reference';
 import type { LightingSceneSpec, LightSpec, V3 } from '../shared/lightingScene';
 
-// GPU pixels against the TypeScript twins: within 2/255 per channel on ≥ 99% of the probe's
-// interior, and no pixel past 3/255 (measured worst: 2/255).
+// GPU pixels against the reference (test/browser/lighting/reference.ts: its own light model,
+// sharing no code with the library): within 2/255 per channel on ≥ 99% of the probe's
+// interior, and no pixel past 2/255 (measured: worst 2/255, every pixel within 2, in every case).
 const TOLERANCE = 2;
 const FRACTION = 0.99;
-const WORST = 3;
+const WORST = 2;
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -33,6 +34,7 @@ async function render(spec: LightingSceneSpec): Promise<{ pixels: Pixels; progra
 async function expectMatchesReference(spec: LightingSceneSpec, reference = fragmentReference(spec)) {
   const { pixels } = await render(spec);
   const c = compare(pixels, reference, TOLERANCE);
+  console.log(`[lighting] ${expect.getState().currentTestName}: worst ${c.worst}/255, ${(c.withinFraction * 100).toFixed(2)}% within ${TOLERANCE}/255 over ${c.compared} px`);
   expect(c.compared, 'enough interior pixels to judge').toBeGreaterThan(15000);
   expect(c.range, 'the reference image is not flat').toBeGreaterThan(30);
   expect(c.withinFraction, `within ${TOLERANCE}/255 (worst ${c.worst}/255)`).toBeGreaterThanOrEqual(FRACTION);
@@ -146,8 +148,14 @@ describe('any three.js mesh', () => {
     const [scaled, morphed, moved, skinned] = ['scaled', 'morphed', 'moved', 'skinned'].map((k) => decodePixels(out[k]));
     // the deformation really happened: the scaled and moved pictures differ a lot
     expect(diffImages(scaled, moved).fractionOver(20)).toBeGreaterThan(0.05);
-    expect(diffImages(scaled, morphed).fractionOver(2)).toBeLessThan(0.002);
-    expect(diffImages(moved, skinned).fractionOver(2)).toBeLessThan(0.002);
+    const morph = diffImages(scaled, morphed);
+    const skin = diffImages(moved, skinned);
+    console.log(`[lighting] morph vs scaled: max ${morph.max}/255, >2/255 ${(morph.fractionOver(2) * 100).toFixed(3)}%; skinned vs moved: max ${skin.max}/255, >2/255 ${(skin.fractionOver(2) * 100).toFixed(3)}%`);
+    expect(morph.fractionOver(2)).toBeLessThan(0.002);
+    expect(skin.fractionOver(2)).toBeLessThan(0.002);
+    // measured: max 0/255 for both
+    expect(morph.max, 'worst pixel, morphed vs scaled, /255').toBeLessThanOrEqual(1);
+    expect(skin.max, 'worst pixel, skinned vs moved, /255').toBeLessThanOrEqual(1);
   });
 
   for (const shading of ['fragment', 'vertex']) {
@@ -190,7 +198,14 @@ describe('fixedLights: lights owned by the material', () => {
     const a = await expectMatchesReference(at(A, 'view'));
     const b = await expectMatchesReference(at(B, 'view'));
     // The sphere is symmetric and the light moves with the camera: the pictures agree.
-    expect(diffImages(a.pixels, b.pixels).fractionOver(2)).toBeLessThan(0.01);
+    // Over the whole frame the silhouette's pixels may flip (measured: max 165/255 there, 0.018% of
+    // pixels over 2/255); inside the sphere (the reference's interior mask) the worst pixel is bounded
+    // (measured: 1/255).
+    const d = diffImages(a.pixels, b.pixels);
+    const inside = diffImages(a.pixels, b.pixels, fragmentReference(at(A, 'view')).mask);
+    console.log(`[lighting] view light from A and B: max ${d.max}/255, >2/255 ${(d.fractionOver(2) * 100).toFixed(3)}%; inside: max ${inside.max}/255`);
+    expect(d.fractionOver(2)).toBeLessThan(0.01);
+    expect(inside.max, 'worst pixel inside the sphere, /255').toBeLessThanOrEqual(2);
   });
 
   it("a 'world' light stays put: the picture changes when the camera moves", async () => {
