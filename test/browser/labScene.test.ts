@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
-import { openLab } from './harness/page';
+import { openLabPatiently } from './labOpen';
+import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 
 // The Scene page: glTF models (Draco, decoded offline) with three's material on the left of
@@ -9,7 +9,7 @@ import { textOf } from './harness/labPage';
 // on the page's own signals — document.body.dataset.rendered and the frame counter on the
 // program overlay — never on fixed timeouts (SwiftShader frames take seconds).
 
-type Lab = Awaited<ReturnType<typeof openLab>>;
+type Lab = Awaited<ReturnType<typeof openLabPatiently>>;
 let lab: Lab;
 
 const OVERLAY = '.scene-programs';
@@ -35,23 +35,35 @@ async function frames(page: Page, n: number): Promise<Counts> {
   return counts(page);
 }
 
-/** Fraction of a column range's pixels that are not the page's background (0x0c0f14). */
-function notBackground(img: PNG, x0: number, x1: number): number {
-  let n = 0;
-  let all = 0;
-  for (let y = 0; y < img.height; y++) {
+/**
+ * Largest channel difference between the columns [x0, x1) of two pictures of the same size,
+ * and how many channels differ at all.
+ */
+function columnsDiffer(a: Picture, b: Picture, x0: number, x1: number): { max: number; differing: number } {
+  let max = 0;
+  let differing = 0;
+  for (let y = 0; y < a.height; y++) {
     for (let x = x0; x < x1; x++) {
-      const i = (y * img.width + x) * 4;
-      const d = Math.max(Math.abs(img.data[i] - 12), Math.abs(img.data[i + 1] - 15), Math.abs(img.data[i + 2] - 20));
-      if (d > 16) n++;
-      all++;
+      for (let c = 0; c < 3; c++) {
+        const i = (y * a.width + x) * 4 + c;
+        const d = Math.abs(a.data[i] - b.data[i]);
+        if (d) differing++;
+        max = Math.max(max, d);
+      }
     }
   }
-  return n / all;
+  return { max, differing };
+}
+
+/** Fraction of a picture's pixels more than 16/255 from the page's background (0x0c0f14). */
+function notBackground(p: Picture): number {
+  let n = 0;
+  for (let i = 0; i < p.data.length; i += 4) if (Math.max(Math.abs(p.data[i] - 12), Math.abs(p.data[i + 1] - 15), Math.abs(p.data[i + 2] - 20)) > 16) n++;
+  return n / (p.data.length / 4);
 }
 
 beforeAll(async () => {
-  lab = await openLab('#/scene', { width: 1100, height: 720 });
+  lab = await openLabPatiently('#/scene', { width: 1100, height: 720 });
   await lab.page.waitForFunction(() => document.body.dataset.rendered === 'scene', null, SLOW);
 }, 200_000);
 afterAll(async () => lab?.close());
@@ -67,14 +79,17 @@ describe('the Scene page', () => {
     expect(await textOf(lab.page, OVERLAY)).toMatch(/three\.js \d+ · ours \d+ · all \d+/);
   });
 
-  it('draws something on both halves of the split', async () => {
-    await frames(lab.page, 1);
-    const img = PNG.sync.read(await lab.page.locator('.lab-viewport canvas').screenshot());
-    const mid = Math.round(img.width / 2);
-    // The halves show different parts of the scene (one camera, split by a scissor), so they
-    // are not compared with each other here: only that each draws the scene.
-    expect(notBackground(img, 0, mid - 6)).toBeGreaterThan(0.3);
-    expect(notBackground(img, mid + 6, img.width)).toBeGreaterThan(0.3);
+  it("the split is three's full view left of the divider and ours right of it, exactly (max 0/255)", async () => {
+    const split = await renderedPicture(lab.page, 'scene', new URLSearchParams());
+    const three = await renderedPicture(lab.page, 'scene', new URLSearchParams({ view: 'three.js' }));
+    const ours = await renderedPicture(lab.page, 'scene', new URLSearchParams({ view: 'PhongModelMaterial' }));
+    // The divider starts at the middle: the split's scissor column is round(width / 2).
+    const cut = Math.round(split.width / 2);
+    expect(columnsDiffer(split, three, 0, cut)).toEqual({ max: 0, differing: 0 });
+    expect(columnsDiffer(split, ours, cut, split.width)).toEqual({ max: 0, differing: 0 });
+    // … and the models and ground are in the picture (not an empty view matching an empty view).
+    expect(notBackground(three)).toBeGreaterThan(0.5);
+    await renderedPicture(lab.page, 'scene', new URLSearchParams());
   });
 
   it('adding and removing lights leaves our program count unchanged', async () => {
