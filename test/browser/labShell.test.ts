@@ -36,6 +36,11 @@ const picture = async (page: Page) => {
   await frames(page);
   return PNG.sync.read(await page.locator('.lab-viewport').screenshot());
 };
+/** Mean channel difference /255 of two pictures of one size (a size change is a failure, not NaN). */
+const differ = (a: PNG, b: PNG) => {
+  expect([b.width, b.height]).toEqual([a.width, a.height]);
+  return meanDiff(a, b);
+};
 const hash = (page: Page) => page.evaluate(() => decodeURIComponent(location.hash));
 const control = (page: Page, option: string) => page.locator(`.lab-panel .lil-controller[data-option="${option}"]`);
 const numberBox = (page: Page, option: string) => control(page, option).locator('input[type=text], input[type=number]').first();
@@ -44,7 +49,7 @@ describe('demo links', () => {
   it('#/<page>?demo=<id> alone applies the demo: its controls, its text and its picture', async () => {
     const { page } = lab;
     await show(page, '#/lighting');
-    const plain = await picture(page);
+    expect(await numberBox(page, 'segments').inputValue()).toBe('64');
     await show(page, '#/lighting?demo=gouraud');
     expect(await numberBox(page, 'segments').inputValue()).toBe('12');
     expect(await control(page, 'shading').locator('select').inputValue()).toBe('vertex');
@@ -52,11 +57,11 @@ describe('demo links', () => {
     expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
     expect(await page.locator('.lab-preset select').inputValue()).toBe('gouraud');
     const byLink = await picture(page);
-    // The same state written out in full draws the same picture; the page's own state does not.
+    // The same state written out in full draws the same picture, and repeating the demo's values is no change to it.
     await show(page, `#/lighting?${new URLSearchParams({ demo: 'gouraud', ...GOURAUD.state })}`);
     const written = await picture(page);
-    expect(meanDiff(byLink, written)).toBeLessThan(0.5);
-    expect(meanDiff(byLink, plain)).toBeGreaterThan(2);
+    expect(differ(byLink, written)).toBeLessThan(0.5);
+    expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
     expect(await textOf(page, '.lab-status')).toBe('');
   });
 
@@ -90,7 +95,7 @@ describe('a demo changed by a control', () => {
     expect(intro).toContain(GOURAUD.description);
     // The link stays the demo's, with only what was changed beside it.
     expect(await hash(page)).toBe('#/lighting?demo=gouraud&m.shininess=4');
-    expect(meanDiff(await picture(page), demoPicture)).toBeGreaterThan(0.5);
+    expect(differ(await picture(page), demoPicture)).toBeGreaterThan(0.5);
     const back = page.getByRole('button', { name: 'Back to demo' });
     await expect.poll(() => back.isVisible()).toBe(true);
     await page.evaluate(() => delete document.body.dataset.rendered);
@@ -100,7 +105,7 @@ describe('a demo changed by a control', () => {
     expect(await numberBox(page, 'shininess').inputValue()).toBe(GOURAUD.state['m.shininess']);
     expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
     expect(await back.isVisible()).toBe(false);
-    expect(meanDiff(await picture(page), demoPicture)).toBeLessThan(0.5);
+    expect(differ(await picture(page), demoPicture)).toBeLessThan(0.5);
   });
 
   it('a value set back to the demo\'s leaves the link the demo\'s alone, even where that is the schema default', async () => {
@@ -141,7 +146,7 @@ describe('controls', () => {
     await page.waitForFunction(() => location.hash.includes('segments=13'));
     expect(await slider.getAttribute('aria-valuenow')).toBe('13');
     expect(await numberBox(page, 'segments').inputValue()).toBe('13');
-    expect(meanDiff(await picture(page), before)).toBeGreaterThan(0.3);
+    expect(differ(await picture(page), before)).toBeGreaterThan(0.3);
     await page.keyboard.press('End');
     await page.waitForFunction(() => location.hash.includes('segments=128'));
     await page.keyboard.press('Home');

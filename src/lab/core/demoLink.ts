@@ -7,6 +7,8 @@ export interface DemoLink {
   query: URLSearchParams;
   /** The URL's own keys, `demo` left out. */
   fromLink: URLSearchParams;
+  /** Whether a key of the URL changes a value of the demo (a key that repeats the demo's value does not). */
+  modified: boolean;
   problems: string[];
 }
 
@@ -19,7 +21,8 @@ export function resolveDemoLink(hashQuery: URLSearchParams, presets: readonly Pr
   const query = new URLSearchParams(preset ? { demo: preset.id, ...preset.state } : {});
   for (const [k, v] of fromLink) query.set(k, v);
   const problems = id !== null && !preset ? [`URL: no demo "${id}" on this page${presets.length ? ` (demos: ${presets.map((p) => p.id).join(', ')})` : ''}; showing the page's own state.`] : [];
-  return { preset, query, fromLink, problems };
+  const modified = !!preset && [...fromLink].some(([k, v]) => preset.state[k] !== v);
+  return { preset, query, fromLink, modified, problems };
 }
 
 /** A demo's URL state is "modified" once it holds anything besides `demo` (PageState writes only what differs from the demo). */

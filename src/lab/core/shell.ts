@@ -74,7 +74,7 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     tabs.get(page.id)?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
     dom.title.textContent = page.title;
     fillPresets(dom.presetSelect, page);
-    describe(dom, page, link.preset, isModified(link.fromLink));
+    describe(dom, page, link.preset, link.modified);
     const ctx: PageContext = {
       viewport: dom.viewport,
       panel: dom.panel,

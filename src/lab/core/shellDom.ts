@@ -91,10 +91,13 @@ export function buildShell(root: HTMLElement, onBackToDemo: () => void): ShellDo
   const modified = el('span', 'lab-modified', ' (modified)');
   const text = el('span');
   paragraph.append(demo, modified, text);
+  // "Back to demo" sits on the title's line, so the picture keeps its size when it appears.
   const backToDemo = button('lab-back-to-demo', 'Back to demo', onBackToDemo);
+  const titleRow = el('div', 'lab-intro-title');
+  titleRow.append(title, backToDemo);
   const actions = el('div', 'lab-intro-actions');
-  actions.append(expandableIntro(intro, paragraph), backToDemo);
-  intro.append(title, paragraph, actions);
+  actions.append(expandableIntro(intro, paragraph));
+  intro.append(titleRow, paragraph, actions);
   const viewport = el('div', 'lab-viewport');
   stage.append(intro, viewport);
   const panel = el('aside', 'lab-panel');
