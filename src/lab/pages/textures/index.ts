@@ -66,6 +66,7 @@ function mount(given: PageContext): () => void {
 
   let probe = '';
   let current: Texture | null = null;
+  let panel: ReturnType<typeof createTexturesPanel> | null = null;
   const apply = () => {
     const p = page.values as ValuesOf<typeof TEXTURES_PAGE_SCHEMA>;
     let image: string = p.image;
@@ -92,15 +93,16 @@ function mount(given: PageContext): () => void {
     else split.setLabels(p.compare === 'no bias' ? `no bias: ${describeMaterial({ ...mat.values, bias: 0 }, left.sampledTexture, deviceMax)}` : LEFT_LABELS[p.compare], right);
     const sampled = ours.sampledTexture ?? current;
     legend.show(showsLevels(p.compare, mat.values.display) && sampled ? mipLevelCount(sampled) - 1 : null);
+    panel?.relevance();
   };
 
-  const panel = createTexturesPanel(ctx, { page, mat }, apply, (texture, name) => {
+  panel = createTexturesPanel(ctx, { page, mat }, apply, (texture, name) => {
     userImage?.texture.dispose();
     userImage = { texture, name };
     images.user = texture;
     ctx.report([]);
     page.set('image', 'your image');
-    panel.pageControls.set('image', 'your image');
+    panel?.pageControls.set('image', 'your image');
     apply();
     page.save();
   });
@@ -125,7 +127,7 @@ function mount(given: PageContext): () => void {
   return () => {
     rendered.clear();
     stop();
-    panel.dispose();
+    panel?.dispose();
     orbit.dispose();
     split.dispose();
     legend.dispose();
