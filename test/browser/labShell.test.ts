@@ -54,14 +54,14 @@ describe('demo links', () => {
     expect(await numberBox(page, 'segments').inputValue()).toBe('12');
     expect(await control(page, 'shading').locator('select').inputValue()).toBe('vertex');
     expect(await textOf(page, '.lab-intro p')).toContain(GOURAUD.title);
-    expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
+    expect(await textOf(page, '.lab-modified')).toBe('');
     expect(await page.locator('.lab-preset select').inputValue()).toBe('gouraud');
     const byLink = await picture(page);
     // The same state written out in full draws the same picture, and repeating the demo's values is no change to it.
     await show(page, `#/lighting?${new URLSearchParams({ demo: 'gouraud', ...GOURAUD.state })}`);
     const written = await picture(page);
     expect(differ(byLink, written)).toBeLessThan(0.5);
-    expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
+    expect(await textOf(page, '.lab-modified')).toBe('');
     expect(await textOf(page, '.lab-status')).toBe('');
   });
 
@@ -70,7 +70,8 @@ describe('demo links', () => {
     await show(page, '#/lighting?demo=gouraud&segments=40');
     expect(await numberBox(page, 'segments').inputValue()).toBe('40');
     expect(await control(page, 'shading').locator('select').inputValue()).toBe('vertex');
-    expect(await textOf(page, '.lab-intro p')).toContain(`${GOURAUD.title} (modified)`);
+    expect(await textOf(page, '.lab-intro p')).toContain(GOURAUD.title);
+    expect(await textOf(page, '.lab-modified')).toBe('(modified)');
   });
 
   it('an unknown demo is reported in words and the page shows its own state', async () => {
@@ -91,8 +92,8 @@ describe('a demo changed by a control', () => {
     await box.press('Enter');
     await page.waitForFunction(() => location.hash.includes('m.shininess=4'));
     const intro = await textOf(page, '.lab-intro p');
-    expect(intro).toContain(`${GOURAUD.title} (modified)`);
-    expect(intro).toContain(GOURAUD.description);
+    expect(intro).toBe(`${GOURAUD.title}: ${GOURAUD.description}`);
+    expect(await textOf(page, '.lab-modified')).toBe('(modified)');
     // The link stays the demo's, with only what was changed beside it.
     expect(await hash(page)).toBe('#/lighting?demo=gouraud&m.shininess=4');
     expect(differ(await picture(page), demoPicture)).toBeGreaterThan(0.5);
@@ -103,7 +104,7 @@ describe('a demo changed by a control', () => {
     await page.waitForFunction(() => document.body.dataset.rendered === 'lighting', null, { timeout: 120_000 });
     expect(await hash(page)).toBe('#/lighting?demo=gouraud');
     expect(await numberBox(page, 'shininess').inputValue()).toBe(GOURAUD.state['m.shininess']);
-    expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
+    expect(await textOf(page, '.lab-modified')).toBe('');
     expect(await back.isVisible()).toBe(false);
     expect(differ(await picture(page), demoPicture)).toBeLessThan(0.5);
   });
@@ -116,7 +117,7 @@ describe('a demo changed by a control', () => {
     await box.press('Enter');
     await page.waitForFunction(() => !location.hash.includes('m.shininess'));
     expect(await hash(page)).toBe('#/lighting?demo=gouraud');
-    expect(await textOf(page, '.lab-intro p')).not.toContain('(modified)');
+    expect(await textOf(page, '.lab-modified')).toBe('');
   });
 });
 

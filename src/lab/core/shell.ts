@@ -15,7 +15,8 @@ const hashOf = (page: LabPage, q: URLSearchParams) => `#/${page.id}${q.toString(
 /** The page's own text, or the demo's title and text, marked "(modified)" with a way back once a control changed it. */
 function describe(dom: ShellDom, page: LabPage, preset: Preset | undefined, modified: boolean): void {
   dom.description.demo.textContent = preset ? preset.title : '';
-  dom.description.modified.textContent = preset && modified ? ' (modified)' : '';
+  dom.description.modified.textContent = preset && modified ? '(modified)' : '';
+  dom.description.modified.title = preset && modified ? `The demo "${preset.title}", changed by a control or the link` : '';
   dom.description.text.textContent = preset ? `: ${preset.description}` : page.description;
   dom.backToDemo.hidden = !(preset && modified);
   dom.backToDemo.title = preset ? `Back to the state of the demo "${preset.title}"` : '';

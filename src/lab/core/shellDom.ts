@@ -4,7 +4,7 @@ export interface ShellDom {
   nav: HTMLElement;
   presetSelect: HTMLSelectElement;
   title: HTMLHeadingElement;
-  /** The demo's title (or nothing), its "(modified)" mark and its text, in one paragraph. */
+  /** The demo's title (or nothing) and its text, in one paragraph; the "(modified)" mark on the title's line. */
   description: { demo: HTMLElement; modified: HTMLElement; text: HTMLElement };
   backToDemo: HTMLButtonElement;
   viewport: HTMLElement;
@@ -88,13 +88,13 @@ export function buildShell(root: HTMLElement, onBackToDemo: () => void): ShellDo
   const title = el('h1');
   const paragraph = el('p');
   const demo = el('strong', 'lab-demo-title');
-  const modified = el('span', 'lab-modified', ' (modified)');
+  const modified = el('span', 'lab-modified');
   const text = el('span');
-  paragraph.append(demo, modified, text);
-  // "Back to demo" sits on the title's line, so the picture keeps its size when it appears.
+  paragraph.append(demo, text);
+  // The "(modified)" mark and "Back to demo" sit on the title's line: the picture keeps its size when they appear.
   const backToDemo = button('lab-back-to-demo', 'Back to demo', onBackToDemo);
   const titleRow = el('div', 'lab-intro-title');
-  titleRow.append(title, backToDemo);
+  titleRow.append(title, modified, backToDemo);
   const actions = el('div', 'lab-intro-actions');
   actions.append(expandableIntro(intro, paragraph));
   intro.append(titleRow, paragraph, actions);
