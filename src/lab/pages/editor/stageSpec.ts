@@ -7,7 +7,7 @@ import type { Shape } from './state';
 export const SHAPE_GEOMETRY: Record<Shape, { type: 'SphereGeometry' | 'PlaneGeometry' | 'TorusKnotGeometry'; args: number[] }> = {
   sphere: { type: 'SphereGeometry', args: [1, 96, 48] },
   plane: { type: 'PlaneGeometry', args: [2.6, 2.6] },
-  torusKnot: { type: 'TorusKnotGeometry', args: [0.7, 0.26, 220, 32] },
+  torusKnot: { type: 'TorusKnotGeometry', args: [0.55, 0.2, 220, 32] },
 };
 
 export interface LightSpec {
