@@ -10,7 +10,7 @@
 //   3. The converted model draws, with no WebGL error.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
-import { formatStats, OVER24, P99, pixelStats, TIGHT_MAX } from './lighting/pixelStats';
+import { formatStats, OVER24, P99, pixelStats } from './lighting/pixelStats';
 
 const MODELS = ['pmndrs', 'bunny', 'suzi', 'pmndrsDressed'] as const;
 const DOUBLE_SIDE = 2; // THREE.DoubleSide
@@ -152,7 +152,8 @@ describe("MeshPhongMaterial(phongParametersOf(m)) and toPhongModel(m) (brdf 'thr
       expect(s.coverage, `${model}: the model covers enough of the frame`).toBeGreaterThan(0.05);
       expect(s.p99, `${model}: p99 ≤ ${P99}/255 (${formatStats(s)})`).toBeLessThanOrEqual(P99);
       expect(s.over24, `${model}: ≤ ${OVER24 * 100}% of pixels over 24/255 (${formatStats(s)})`).toBeLessThanOrEqual(OVER24);
-      expect(s.max, `${model}: max ≤ ${TIGHT_MAX}/255 (${formatStats(s)})`).toBeLessThanOrEqual(TIGHT_MAX);
+      // measured: max 0/255 for all four models (the same Phong parameters, the same shader chunks)
+      expect(s.max, `${model}: max ≤ 1/255 (${formatStats(s)})`).toBeLessThanOrEqual(1);
       expectQuietPage();
     });
   }
