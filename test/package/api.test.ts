@@ -22,7 +22,7 @@ const VALUES = [
   'bakePattern', 'checkerboardTexture', 'uvGridTexture', 'zonePlateTexture', 'siemensStarTexture', 'mipColorTexture', 'hillsTexture',
 ].sort();
 const TYPES = [
-  'PhongModelOptions', 'FixedLightInput', 'ColorInput', 'PatternOptions', 'PatternName', 'AntialiasMode',
+  'PhongModelOptions', 'FixedLightInput', 'ColorInput', 'PatternOptions', 'PatternName', 'AntialiasMode', 'GroundTruthOptions',
   'TextureMaterialOptions', 'MagFilterOption', 'MinFilterOption', 'WrapOption', 'ToPhongModelOptions',
   'Schema', 'ParamSpec', 'ParamValue', 'OptionsOf', 'ValuesOf', 'BakeSource', 'CheckerboardOptions', 'DataTextureOptions',
 ].sort();

@@ -181,7 +181,6 @@ const modules = new Map(Object.entries(REFERENCE).map(([k, m]) => [moduleName(k)
 const NOT_TWINS: [string[], string][] = [
   [['vec3', 'aa/vec2'], "GLSL's built-ins (dot, mix, step, reflect …), so the twins read like the GLSL"],
   [['output'], "three's output colour-space conversion (colorspace_fragment), after our shaders"],
-  [['lighting/packLights', 'lighting/distanceAttenuation#inverseCutoff', 'lighting/spotAttenuation#spotScaleOffset'], "the CPU side: how three's lights are packed into the light texture"],
   [['lighting/hemisphereIrradiance#hemisphereIrradiance'], "three's HemisphereLight: the spec the folding into slHemisphereAmbient is tested against"],
   [['lighting/phongModel#phongTerms', 'lighting/phongModel#phongColor'], "what the material does with the sums (litShaders.ts, through three's reflectedLight)"],
   [['pattern/coverage'], "the twin of the material's slPatternCoverage (patternChunk.ts, not a library file) and the tests' helpers"],
