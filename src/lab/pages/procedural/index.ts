@@ -4,16 +4,13 @@ import { PATTERN_SCHEMA } from '../../../index';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
-import { createSplitView } from '../../core/splitView';
-import { createViewport } from '../../core/viewport';
-import { createOrbitCamera } from '../../core/orbitCamera';
 import { uvFwidthAtCentre } from './blurPixels';
 import { caption, overlayNote } from './caption';
-import { ErrorHeatmap } from './heatmap';
-import { createErrorLegend } from './legend';
 import { PageMaterials, type PageValues } from './materials';
 import { createProceduralPanel } from './panel';
-import { createPartsView } from './partsView';
+import { drawParts } from './drawParts';
+import { createProceduralView } from './view';
+import { bindViewControls } from './viewBindings';
 import { presets } from './presets';
 import { createProbe, HOMES } from './probe';
 import { PROCEDURAL_PAGE_SCHEMA } from './state';
@@ -40,17 +37,9 @@ function mount(ctx: PageContext): () => void {
   const values = () => page.values as PageValues;
   const preset = presets.find((p) => p.id === ctx.query.get('demo'));
 
-  // No MSAA: the page is about what a shader does with one sample per pixel.
-  const view = createViewport(ctx.viewport, { antialias: false });
-  const split = createSplitView(ctx.viewport);
-  const parts = createPartsView(ctx.viewport, split);
-  const heatmap = new ErrorHeatmap();
-  const legend = createErrorLegend(ctx.viewport, heatmap.maxError);
-  const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
-  ctx.viewport.append(note);
+  const shown = createProceduralView(ctx, preset);
+  const { view, parts, heatmap, legend, note, camera, orbit, zoom } = shown;
   const rendered = renderedSignal(RENDERED_SIGNAL);
-  const { camera, orbit, zoom } = createOrbitCamera(view, { near: 0.01, fresh: preset?.ownCamera, zoom: { mode: 'value', min: -5, max: 5 } });
-  split.setLayout(preset?.layout ?? 'split', { camera, target: orbit.target });
   // The view moved: the truth is redrawn, and blur in pixels converted again.
   let moved = true;
   const viewChanged = () => {
@@ -68,7 +57,7 @@ function mount(ctx: PageContext): () => void {
   const measureFwidth = () => {
     scene.updateMatrixWorld();
     camera.updateMatrixWorld();
-    uvFwidth = uvFwidthAtCentre(probe.mesh, camera, view.renderer.domElement.width, view.renderer.domElement.height) ?? uvFwidth;
+    return (uvFwidth = uvFwidthAtCentre(probe.mesh, camera, view.renderer.domElement.width, view.renderer.domElement.height) ?? uvFwidth);
   };
 
   let panel: ReturnType<typeof createProceduralPanel> | null = null;
@@ -83,8 +72,7 @@ function mount(ctx: PageContext): () => void {
     camera.zoom = Math.pow(2, Math.max(p.zoom, 0));
     camera.updateProjectionMatrix();
     zoom.set(p.zoom);
-    measureFwidth();
-    materials.apply(mat.values, p, uvFwidth);
+    materials.apply(mat.values, p, measureFwidth());
     heatmap.opacity = p.overlayOpacity;
     parts.setParts(materials.parts());
     panel?.relevance();
@@ -92,24 +80,9 @@ function mount(ctx: PageContext): () => void {
   apply();
   panel = createProceduralPanel(ctx, { page, mat }, apply);
   panel.relevance();
-  const controls = panel.page;
+  bindViewControls({ page, view, zoom, controls: panel.page, apply, given: ctx.query.has('pixelSize') || !!preset, magnified: () => heatmap.invalidate() });
 
-  // The wheel, the + / − keys and Reset view drive the page's zoom; the control shows it.
-  zoom.onChange((z) => {
-    if (!page.set('zoom', Math.round(z * 100) / 100)) return;
-    controls.set('zoom', page.values.zoom);
-    apply();
-    page.save();
-  });
-  // The view's pixel magnifier is the pixelSize setting: a demo's or the URL's is applied (a demo
-  // without one is unmagnified); otherwise the toolbar's choice, kept for the tab, is written back.
-  if (ctx.query.has('pixelSize') || preset) view.magnifier.set(Number(values().pixelSize));
-  else page.set('pixelSize', String(view.magnifier.factor));
-  view.magnifier.onChange((n) => {
-    if (page.set('pixelSize', String(n))) page.save();
-    heatmap.invalidate();
-  });
-
+  const stage = { scene, camera, probe, materials, heatmap, parts };
   const stop = view.loop((t) => {
     orbit.update();
     const p = values();
@@ -118,30 +91,11 @@ function mount(ctx: PageContext): () => void {
       viewChanged();
     }
     // Blur in pixels follows the view: converted again when the camera or the probe moved.
-    if (moved && p.blurUnit === 'pixels') {
-      measureFwidth();
-      materials.apply(mat.values, p, uvFwidth);
-    }
+    if (moved && p.blurUnit === 'pixels') materials.apply(mat.values, p, measureFwidth());
     moved = false;
-    const shown = materials.parts();
     const overlay = p.overlay === 'error';
-    const truth = materials.truth(probe.name);
-    const r = view.renderer;
-    parts.render(
-      r,
-      shown.length,
-      (i) => {
-        const material = shown[i]?.material ?? materials.left;
-        if (overlay) heatmap.render(r, scene, camera, probe.mesh, material, truth, i);
-        else {
-          probe.mesh.material = material;
-          r.render(scene, camera);
-        }
-      },
-      camera,
-    );
-    probe.mesh.material = materials.left;
-    legend.show(overlay ? shown.map((part, i) => ({ label: part.label, stats: heatmap.stats.get(i) })) : null);
+    drawParts(view.renderer, stage, overlay);
+    legend.show(overlay ? materials.parts().map((part, i) => ({ label: part.label, stats: heatmap.stats.get(i) })) : null);
     note.textContent = overlay ? overlayNote(probe.name) : caption(mat.values, p, materials.frequency, view.magnifier.factor);
     rendered.raise();
   });
@@ -149,16 +103,7 @@ function mount(ctx: PageContext): () => void {
   return () => {
     rendered.clear();
     stop();
-    panel?.dispose();
-    orbit.dispose();
-    parts.dispose();
-    split.dispose();
-    materials.dispose();
-    heatmap.dispose();
-    legend.dispose();
-    note.remove();
-    probe.dispose();
-    view.dispose();
+    for (const d of [panel, materials, probe, shown]) d?.dispose();
   };
 }
 

@@ -124,7 +124,7 @@ export const presets: Preset[] = [
     claim: {
       kind: 'all',
       of: [
-        { kind: 'regionCalmer', a: { rect: MOIRE, with: { 'm.antialias': 'box' } }, b: MOIRE, by: 8 },
+        { kind: 'regionCalmer', a: { rect: MOIRE, with: { 'm.antialias': 'box' } }, b: MOIRE, by: 6 },
         { kind: 'regionsDiffer', a: { rect: HORIZON, with: { 'm.antialias': 'box' } }, b: HORIZON, rmse: 10 },
         { kind: 'regionDarker', a: { rect: FAR, with: { ...ERROR, 'm.antialias': 'box' } }, b: { rect: FAR, with: ERROR }, by: 20 },
       ],

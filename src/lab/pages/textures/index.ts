@@ -1,28 +1,24 @@
 import './textures.css';
-import { AmbientLight, Color, DirectionalLight, Scene, Vector3, type Texture } from 'three';
+import { AmbientLight, Color, DirectionalLight, Scene, type Texture } from 'three';
 import { TextureMaterial, TEXTURE_SCHEMA, type ValuesOf } from '../../../index';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
-import { createSplitView } from '../../core/splitView';
-import { createViewport } from '../../core/viewport';
-import { createOrbitCamera } from '../../core/orbitCamera';
-import { describeMaterial, LEFT_LABELS, LEFT_OPTIONS, showsLevels } from './compare';
+import { LEFT_OPTIONS, showsLevels } from './compare';
 import { PageImages } from './images';
-import { createLevelLegend } from './legend';
 import { mipLevelCount } from './mipLevels';
 import { createTexturesPanel } from './panel';
 import { presets } from './presets';
-import { createProbes, VIEWS } from './probes';
+import { createProbes } from './probes';
 import { TEXTURES_PAGE_SCHEMA } from './state';
 import { setUvTransform } from './uvTransform';
+import { createTexturesView } from './view';
 
 const MATERIAL_PREFIX = 'm.';
 /** The page's "rendered" signal: document.body.dataset.rendered, set once a frame of a mount is drawn with its image loaded. */
 export const RENDERED_SIGNAL = 'textures';
 // The page's starting look: good filtering, so 'no filtering' on the left shows what it buys.
 const BASE_STATE = { 'm.magFilter': 'linear', 'm.minFilter': 'linearMipmapLinear', 'm.anisotropy': '16', 'm.wrap': 'repeat' };
-const ABOVE_THE_FLOOR = Math.PI / 2 - 0.06;
 // Survives remounts (presets remount the page); the user loaded it, the user replaces it.
 let userImage: { texture: Texture; name: string } | null = null;
 
@@ -35,6 +31,12 @@ function createScene(): Scene {
   return scene;
 }
 
+/** "512×256, 10 levels", or that the image is still on its way. */
+function imageSummary(tex: Texture | null): string {
+  const img = tex?.image as { width?: number; height?: number } | undefined;
+  return tex && img?.width ? `${img.width}×${img.height}, ${mipLevelCount(tex)} levels` : 'loading…';
+}
+
 function mount(given: PageContext): () => void {
   const query = new URLSearchParams(BASE_STATE);
   for (const [k, v] of given.query) query.set(k, v);
@@ -44,20 +46,14 @@ function mount(given: PageContext): () => void {
   const problems = [...mat.problems, ...page.problems];
   ctx.report(problems);
 
-  const view = createViewport(ctx.viewport);
-  const split = createSplitView(ctx.viewport);
-  const legend = createLevelLegend(ctx.viewport);
-  const note = Object.assign(document.createElement('div'), { className: 'lab-overlay-note' });
-  ctx.viewport.append(note);
-  const rendered = renderedSignal(RENDERED_SIGNAL);
   const preset = presets.find((p) => p.id === ctx.query.get('demo'));
-  const { camera, orbit } = createOrbitCamera(view, { fov: 50, near: 0.05, far: 200, fresh: preset?.ownCamera });
-  split.setLayout(preset?.layout ?? 'split', { camera, target: orbit.target });
+  const shown = createTexturesView(ctx, preset);
+  const { view, split, legend, note, camera, orbit, deviceMax } = shown;
+  const rendered = renderedSignal(RENDERED_SIGNAL);
   const scene = createScene();
   const ours = new TextureMaterial();
   const left = new TextureMaterial();
   const probes = createProbes(scene, ours);
-  const deviceMax = view.renderer.capabilities.getMaxAnisotropy();
   const images = new PageImages(
     () => apply(),
     (message) => ctx.report([message]),
@@ -80,17 +76,8 @@ function mount(given: PageContext): () => void {
     ours.setOptions(options);
     left.setOptions({ ...options, ...(LEFT_OPTIONS[p.compare] ?? {}) });
     probes.show(p.probe);
-    if (p.probe !== probe) {
-      probe = p.probe;
-      // Orbit stays above the floors (from below they show nothing); round the sphere it is free.
-      orbit.maxPolarAngle = probe === 'sphere' ? Math.PI : ABOVE_THE_FLOOR;
-      orbit.setHome(new Vector3(...VIEWS[probe].position), new Vector3(...VIEWS[probe].target));
-    }
-    split.setEnabled(p.compare !== 'off');
-    const right = describeMaterial(mat.values, ours.sampledTexture, deviceMax);
-    // With no comparison the left label names the one view.
-    if (p.compare === 'off') split.setLabels(right, '');
-    else split.setLabels(p.compare === 'no bias' ? `no bias: ${describeMaterial({ ...mat.values, bias: 0 }, left.sampledTexture, deviceMax)}` : LEFT_LABELS[p.compare], right);
+    if (p.probe !== probe) shown.home((probe = p.probe));
+    shown.label(p.compare, mat.values, ours.sampledTexture, left.sampledTexture);
     const sampled = ours.sampledTexture ?? current;
     legend.show(showsLevels(p.compare, mat.values.display) && sampled ? mipLevelCount(sampled) - 1 : null);
     panel?.relevance();
@@ -111,33 +98,17 @@ function mount(given: PageContext): () => void {
   const stop = view.loop(() => {
     orbit.update();
     const r = view.renderer;
-    const drawLeft = () => {
-      probes.use(left);
-      r.render(scene, camera);
-      probes.use(ours);
-    };
-    split.render(r, drawLeft, () => r.render(scene, camera), camera);
-    const img = current?.image as { width?: number; height?: number } | undefined;
-    const size = current && img?.width ? `${img.width}×${img.height}, ${mipLevelCount(current)} levels` : 'loading…';
+    split.render(r, () => probes.drawWith(left, () => r.render(scene, camera)), () => r.render(scene, camera), camera);
     const name = page.values.image === 'your image' && userImage ? userImage.name : String(page.values.image);
-    note.textContent = `${name}: ${size} · device max anisotropy ${deviceMax}`;
+    note.textContent = `${name}: ${imageSummary(current)} · device max anisotropy ${deviceMax}`;
     if (current) rendered.raise();
   });
 
   return () => {
     rendered.clear();
     stop();
-    panel?.dispose();
-    orbit.dispose();
-    split.dispose();
-    legend.dispose();
-    note.remove();
-    ours.dispose();
-    left.dispose();
-    probes.dispose();
     images.user = null; // kept across remounts; not the cache's to dispose
-    images.dispose();
-    view.dispose();
+    for (const d of [panel, ours, left, probes, images, shown]) d?.dispose();
   };
 }
 

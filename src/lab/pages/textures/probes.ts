@@ -12,6 +12,8 @@ export interface Probes {
   show(name: string): void;
   /** Draws every probe with `material` (the split view's left half swaps it in and back). */
   use(material: Material): void;
+  /** Runs `draw` with every probe in `material`, then puts back the one they had. */
+  drawWith(material: Material, draw: () => void): void;
   dispose(): void;
 }
 
@@ -32,6 +34,12 @@ export function createProbes(scene: Scene, material: Material): Probes {
     },
     use(m) {
       for (const mesh of Object.values(meshes)) mesh.material = m;
+    },
+    drawWith(m, draw) {
+      const before = meshes.plane.material as Material;
+      this.use(m);
+      draw();
+      this.use(before);
     },
     dispose() {
       for (const m of Object.values(meshes)) m.geometry.dispose();
