@@ -5,6 +5,7 @@ import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 import { decodeSrgb, srgb8 } from '../shared/srgb';
 import { presets } from '../../src/lab/pages/lighting/presets';
+import { PHONG_MODEL_SCHEMA } from '../../src/index';
 
 // The Lighting page, read off its canvas once it signals a drawn frame (its rendered signal
 // after a mount; two animation frames after a change that does not remount) — never after a
@@ -47,18 +48,18 @@ const NH = Math.cos(Math.PI / 8);
 const LA = linear('1a1a26');
 
 /** The lecture's model there: c_a l_a + (n·l) c_d + (n·h)^p c_s (c_a = c_d). */
-const classicMiddle = (diffuse: string): RGB => {
+const classicMiddle = (diffuse: string, p = 40): RGB => {
   const cd = linear(diffuse);
-  return srgb8(cd.map((c, i) => c * LA[i] + NL * c + Math.pow(NH, 40)) as unknown as RGB);
+  return srgb8(cd.map((c, i) => c * LA[i] + NL * c + Math.pow(NH, p)) as unknown as RGB);
 };
 
 /**
  * MeshPhongMaterial there, its lights × π (the page's compensation): l_a c_d + (n·l) c_d +
  * (n·l) F G D c_s with three's BlinnPhong: F = 1 (white c_s), G = 1/4, D = (p/2 + 1)(n·h)^p / π, the π undone.
  */
-const threeMiddle = (diffuse: string): RGB => {
+const threeMiddle = (diffuse: string, p = 40): RGB => {
   const cd = linear(diffuse);
-  return srgb8(cd.map((c, i) => c * LA[i] + NL * c + NL * 0.25 * (40 / 2 + 1) * Math.pow(NH, 40)) as unknown as RGB);
+  return srgb8(cd.map((c, i) => c * LA[i] + NL * c + NL * 0.25 * (p / 2 + 1) * Math.pow(NH, p)) as unknown as RGB);
 };
 
 describe('the Lighting page', () => {
@@ -91,9 +92,12 @@ describe('the Lighting page', () => {
     // The would-be markup is shown as text, never parsed.
     expect(await lab.page.locator('.lab-status img').count()).toBe(0);
     expect(status).toContain('<img src=x>');
-    // The status line takes room from the view, so the picture is compared with the model, not with the default's picture.
-    expect(off(pixel(bad, 0.25, 0.5), classicMiddle('c8743a'))).toBeLessThanOrEqual(2);
-    expect(off(pixel(bad, 0.75, 0.5), threeMiddle('c8743a'))).toBeLessThanOrEqual(2);
+    // The status line takes room from the view, so the picture is compared with the model, not with the
+    // default's picture: shininess kept at the schema's default, as the status line says.
+    const p = PHONG_MODEL_SCHEMA.shininess.default;
+    expect(status).toContain(`kept the default`);
+    expect(off(pixel(bad, 0.25, 0.5), classicMiddle('c8743a', p))).toBeLessThanOrEqual(2);
+    expect(off(pixel(bad, 0.75, 0.5), threeMiddle('c8743a', p))).toBeLessThanOrEqual(2);
   });
 
   it('has no dead or duplicate control: vertex colours come from "colour from" (colorSource) only', async () => {

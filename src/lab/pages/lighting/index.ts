@@ -1,4 +1,3 @@
-import { Color, Mesh, Scene, type BufferGeometry, type Material } from 'three';
 import { PHONG_MODEL_SCHEMA } from '../../../index';
 import { addSchemaControls, createPanel } from '../../core/controls';
 import type { LabPage, PageContext } from '../../core/page';
@@ -11,18 +10,14 @@ import { createCameraPlacer, layoutOf, SECOND_VIEWPOINT } from './camera';
 import { applyColorManagement, colorsAsWritten } from './colors';
 import { drawComparison } from './comparison';
 import { explain, sideLabels } from './explanation';
-import { FixedStandIn } from './fixedLight';
-import { LabLights } from './lights';
-import { MaterialSet } from './materialSet';
 import { createOverlay } from './overlay';
 import { presets } from './presets';
-import { probeGeometry, probeTexture } from './probe';
+import { BACKGROUND, createStage } from './stage';
 import { LIGHTING_PAGE_SCHEMA } from './state';
 
 const MATERIAL_PREFIX = 'm.';
 /** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame of a mount is drawn. */
 export const RENDERED_SIGNAL = 'lighting';
-const BACKGROUND = 0x07080b;
 // The page's starting look (a warm diffuse colour, a white highlight); URL and presets override it.
 const BASE_STATE = { 'm.diffuse': 'c8743a', 'm.specular': 'ffffff', 'm.shininess': '40' };
 // Options with a control elsewhere: vertexColors follows the page's colorSource (as map does).
@@ -44,33 +39,19 @@ function mount(given: PageContext): () => void {
   const { camera, orbit } = createOrbitCamera(view, { fresh: demo?.ownCamera });
   const placeCamera = createCameraPlacer(orbit);
 
-  const scene = new Scene();
-  const background = new Color(BACKGROUND);
-  scene.background = background;
-  const lights = new LabLights();
-  const standIn = new FixedStandIn();
-  scene.add(lights, standIn, camera);
-  const texture = probeTexture();
-  const materials = new MaterialSet();
-  const mesh = new Mesh<BufferGeometry, Material>(probeGeometry('sphere', 64), materials.ours);
-  scene.add(mesh);
+  const stage = createStage(camera);
+  const { scene, background, lights, standIn, texture, materials, mesh } = stage;
 
   const asLecture = () => page.values.colorManagement === 'none';
   // three's lights × π for its side, when ours is on the classic model (no π) and compensation is on.
   const compensated = () => !!page.values.piCompensate && mat.values.brdf === 'classic';
-  let geometryKey = '';
   const apply = () => {
     const p = page.values;
     const lecture = asLecture();
     applyColorManagement(view.renderer, background, BACKGROUND, texture, lecture);
     materials.update({ material: lecture ? colorsAsWritten(mat.values) : mat.values, page: p, texture });
     placeCamera(p, !!mat.values.twoSided);
-    const key = `${p.probe}/${p.segments}`;
-    if (key !== geometryKey) {
-      mesh.geometry.dispose();
-      mesh.geometry = probeGeometry(p.probe as string, p.segments as number);
-      geometryKey = key;
-    }
+    stage.setProbe(p.probe as string, p.segments as number);
     lights.apply(lecture ? colorsAsWritten(p) : p);
     split.setLayout(layoutOf(p, demo), { camera, target: orbit.target, ...SECOND_VIEWPOINT(p) });
     split.setEnabled(p.compare !== 'off');
@@ -100,9 +81,7 @@ function mount(given: PageContext): () => void {
     orbit.dispose();
     split.dispose();
     overlay.dispose();
-    materials.dispose();
-    texture.dispose();
-    mesh.geometry.dispose();
+    stage.dispose();
     view.dispose();
   };
 }

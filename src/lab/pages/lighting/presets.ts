@@ -36,7 +36,7 @@ const LEFT_MIDDLE = 0.25;
 const row = (degrees: number) => Number(rowOfAngle(degrees).toFixed(4));
 const highlightRow = (l: ClaimLight) => Number(peakRow(l).toFixed(4));
 const RIGHT_MIDDLE = 0.75;
-const UNLIT_LEFT: [number, number] = [UNLIT[0] - 0.25, UNLIT[1]];
+const UNLIT_LEFT: [number, number] = [0.17, UNLIT[1]]; // UNLIT, 0.25 to the left
 const P = 40; // the page's shininess (BASE_STATE)
 const BASE = { diffuse: 'c8743a', specular: 'ffffff', lightAmbient: '1a1a26' } as const;
 
