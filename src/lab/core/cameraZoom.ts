@@ -34,6 +34,22 @@ export interface ZoomDriver extends ZoomValue {
 
 const WHEEL_NOTCH = 100; // deltaY of one mouse-wheel notch (DOM_DELTA_PIXEL)
 
+/** Notches of a wheel event, whatever its delta mode (pixels, lines). */
+const wheelNotches = (e: WheelEvent) => (e.deltaMode === WheelEvent.DOM_DELTA_PIXEL ? e.deltaY / WHEEL_NOTCH : e.deltaY / 3) || 0;
+
+/** The camera `distance` from the orbit's target, along the direction it looks from now. */
+function dollyTo(orbit: OrbitControls, distance: number): void {
+  const offset = orbit.object.position.clone().sub(orbit.target);
+  orbit.object.position.copy(orbit.target).addScaledVector(offset.normalize(), distance);
+  orbit.update();
+}
+
+/** three's own distance limits from the zoom range, so wheel and pinch stop where the value does ('dolly'). */
+function boundDistance(orbit: OrbitControls, homeDistance: number, min: number, max: number): void {
+  if (Number.isFinite(max)) orbit.minDistance = homeDistance * Math.pow(2, -max);
+  if (Number.isFinite(min)) orbit.maxDistance = homeDistance * Math.pow(2, -min);
+}
+
 export function createZoom(orbit: OrbitControls, canvas: HTMLElement, options: ZoomOptions, clearMomentum: () => void, interacted: () => void): ZoomDriver {
   const mode = options.mode ?? 'dolly';
   const min = options.min ?? -Infinity;
@@ -58,10 +74,8 @@ export function createZoom(orbit: OrbitControls, canvas: HTMLElement, options: Z
       return;
     }
     quiet = true;
-    const offset = orbit.object.position.clone().sub(orbit.target);
     clearMomentum();
-    orbit.object.position.copy(orbit.target).addScaledVector(offset.normalize(), homeDistance * Math.pow(2, -z));
-    orbit.update();
+    dollyTo(orbit, homeDistance * Math.pow(2, -z));
     quiet = false;
     last = read();
   };
@@ -73,18 +87,13 @@ export function createZoom(orbit: OrbitControls, canvas: HTMLElement, options: Z
   orbit.addEventListener('change', onChange);
   const onWheel = (e: WheelEvent) => {
     e.preventDefault();
-    const notches = (e.deltaMode === WheelEvent.DOM_DELTA_PIXEL ? e.deltaY / WHEEL_NOTCH : e.deltaY / 3) || 0;
-    driver.nudge(-notches);
+    driver.nudge(-wheelNotches(e));
   };
   if (mode === 'value') {
     orbit.enableZoom = false;
     canvas.addEventListener('wheel', onWheel, { passive: false });
   }
-  const bound = () => {
-    if (mode !== 'dolly') return;
-    if (Number.isFinite(max)) orbit.minDistance = homeDistance * Math.pow(2, -max);
-    if (Number.isFinite(min)) orbit.maxDistance = homeDistance * Math.pow(2, -min);
-  };
+  const bound = () => mode === 'dolly' && boundDistance(orbit, homeDistance, min, max);
   bound();
 
   const driver: ZoomDriver = {

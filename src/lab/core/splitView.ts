@@ -50,56 +50,82 @@ function label(side: 'left' | 'right') {
   return { element, text, viewpoint };
 }
 
+interface LayoutState {
+  enabled: boolean;
+  layout: DemoLayout;
+  options: LayoutOptions;
+  texts: [string, string];
+}
+type Label = ReturnType<typeof label>;
+interface Parts {
+  host: HTMLElement;
+  divider: ReturnType<typeof createDivider>;
+  gutter: HTMLElement;
+  left: Label;
+  right: Label;
+}
+
+/** What is on screen for a layout: the divider or the gutter, and the labels (with the viewpoints in two-cameras). */
+function showLayout({ host, divider, gutter, left, right }: Parts, { enabled, layout, options, texts }: LayoutState): void {
+  const two = layout === 'two-cameras' || (enabled && layout === 'side-by-side');
+  divider.element.style.display = enabled && layout === 'split' ? '' : 'none';
+  gutter.style.display = two ? '' : 'none';
+  right.element.style.display = enabled || two ? '' : 'none';
+  left.text.textContent = texts[0];
+  right.text.textContent = layout === 'two-cameras' && !enabled ? texts[0] : texts[1];
+  const cams = layout === 'two-cameras';
+  left.viewpoint.textContent = cams ? 'your camera' : '';
+  right.viewpoint.textContent = cams ? (options.second ? 'second camera' : describeTurn(options.azimuth ?? 90, options.elevation ?? 0)) : '';
+  host.dataset.layout = layout;
+}
+
+// Scratch cameras for posing the page's camera as the second viewpoint (drawing is synchronous).
+const posed = new PerspectiveCamera();
+const saved = new PerspectiveCamera();
+const origin = new Vector3();
+
+/** Two half-width views, each with the camera's aspect set for its half; in two-cameras the right from the second viewpoint. */
+function renderHalves(renderer: WebGLRenderer, drawLeft: Draw, drawRight: Draw, camera: PerspectiveCamera, w: number, h: number, { layout, options }: LayoutState): void {
+  const half = Math.round(w / 2);
+  const aspect = camera.aspect;
+  const part = (x: number, width: number, draw: Draw) => {
+    camera.aspect = width / h;
+    camera.updateProjectionMatrix();
+    renderer.setViewport(x, 0, width, h);
+    renderer.setScissor(x, 0, width, h);
+    draw(camera);
+  };
+  part(0, half, drawLeft);
+  if (layout === 'two-cameras') {
+    saved.copy(camera, false);
+    const second = options.second ?? turnedCamera(camera, options.target ?? origin, options.azimuth ?? 90, options.elevation ?? 0, posed);
+    camera.copy(second, false);
+    part(half, w - half, drawRight);
+    camera.copy(saved, false);
+  } else part(half, w - half, drawRight);
+  camera.aspect = aspect;
+  camera.updateProjectionMatrix();
+}
+
+/** One picture: left of the divider by one draw, right of it by the other (or all by the left one when off). */
+function renderDivided(renderer: WebGLRenderer, drawLeft: Draw, drawRight: Draw, camera: PerspectiveCamera | undefined, w: number, h: number, split: number | null): void {
+  renderer.setViewport(0, 0, w, h);
+  renderer.setScissor(0, 0, split ?? w, h);
+  drawLeft(camera);
+  if (split === null) return;
+  renderer.setScissor(split, 0, w - split, h);
+  drawRight(camera);
+}
+
 /** Two renders compared on one canvas, as in the lecture's side-by-side slides: split by a divider, side by side, or from two cameras. */
 export function createSplitView(host: HTMLElement): SplitView {
   const divider = createDivider(host, () => undefined);
   const gutter = document.createElement('div');
   gutter.className = 'split-gutter';
-  const left = label('left');
-  const right = label('right');
-  host.append(gutter, left.element, right.element);
-  let enabled = true;
-  let layout: DemoLayout = 'split';
-  let options: LayoutOptions = {};
-  let texts: [string, string] = ['', ''];
-  const posed = new PerspectiveCamera();
-  const saved = new PerspectiveCamera();
-  const origin = new Vector3();
-
-  const show = () => {
-    const two = layout === 'two-cameras' || (enabled && layout === 'side-by-side');
-    divider.element.style.display = enabled && layout === 'split' ? '' : 'none';
-    gutter.style.display = two ? '' : 'none';
-    right.element.style.display = enabled || two ? '' : 'none';
-    left.text.textContent = texts[0];
-    right.text.textContent = layout === 'two-cameras' && !enabled ? texts[0] : texts[1];
-    const cams = layout === 'two-cameras';
-    left.viewpoint.textContent = cams ? 'your camera' : '';
-    right.viewpoint.textContent = cams ? (options.second ? 'second camera' : describeTurn(options.azimuth ?? 90, options.elevation ?? 0)) : '';
-    host.dataset.layout = layout;
-  };
-
-  const halves = (renderer: WebGLRenderer, drawLeft: Draw, drawRight: Draw, camera: PerspectiveCamera, w: number, h: number) => {
-    const half = Math.round(w / 2);
-    const aspect = camera.aspect;
-    const part = (x: number, width: number, draw: Draw) => {
-      camera.aspect = width / h;
-      camera.updateProjectionMatrix();
-      renderer.setViewport(x, 0, width, h);
-      renderer.setScissor(x, 0, width, h);
-      draw(camera);
-    };
-    part(0, half, drawLeft);
-    if (layout === 'two-cameras') {
-      saved.copy(camera, false);
-      const second = options.second ?? turnedCamera(camera, options.target ?? origin, options.azimuth ?? 90, options.elevation ?? 0, posed);
-      camera.copy(second, false);
-      part(half, w - half, drawRight);
-      camera.copy(saved, false);
-    } else part(half, w - half, drawRight);
-    camera.aspect = aspect;
-    camera.updateProjectionMatrix();
-  };
+  const parts: Parts = { host, divider, gutter, left: label('left'), right: label('right') };
+  host.append(gutter, parts.left.element, parts.right.element);
+  const state: LayoutState = { enabled: true, layout: 'split', options: {}, texts: ['', ''] };
+  const show = () => showLayout(parts, state);
 
   const view: SplitView = {
     get fraction() {
@@ -109,47 +135,37 @@ export function createSplitView(host: HTMLElement): SplitView {
       divider.fraction = f;
     },
     get layout() {
-      return layout;
+      return state.layout;
     },
     setLayout(l, o = {}) {
       if (!['split', 'side-by-side', 'two-cameras'].includes(l)) throw new RangeError(`layout "${String(l)}" is not one of split, side-by-side, two-cameras`);
-      layout = l;
-      options = o;
+      state.layout = l;
+      state.options = o;
       show();
     },
     setLabels(l, r) {
-      texts = [l, r];
+      state.texts = [l, r];
       show();
     },
     setEnabled(on) {
-      enabled = on;
+      state.enabled = on;
       show();
     },
     render(renderer, drawLeft, drawRight, cam) {
-      const w = host.clientWidth;
-      const h = host.clientHeight;
-      const camera = cam ?? options.camera;
+      const [w, h] = [host.clientWidth, host.clientHeight];
+      const camera = cam ?? state.options.camera;
+      const { layout, enabled } = state;
       renderer.setScissorTest(true);
-      if (layout !== 'split' && camera && (enabled || layout === 'two-cameras')) {
-        halves(renderer, drawLeft, layout === 'two-cameras' && !enabled ? drawLeft : drawRight, camera, w, h);
-      } else {
-        const split = enabled ? Math.round(w * divider.fraction) : w;
-        renderer.setViewport(0, 0, w, h);
-        renderer.setScissor(0, 0, split, h);
-        drawLeft(camera);
-        if (enabled) {
-          renderer.setScissor(split, 0, w - split, h);
-          drawRight(camera);
-        }
-      }
+      if (layout !== 'split' && camera && (enabled || layout === 'two-cameras')) renderHalves(renderer, drawLeft, layout === 'two-cameras' && !enabled ? drawLeft : drawRight, camera, w, h, state);
+      else renderDivided(renderer, drawLeft, drawRight, camera, w, h, enabled ? Math.round(w * divider.fraction) : null);
       renderer.setScissorTest(false);
       renderer.setViewport(0, 0, w, h);
     },
     dispose() {
       divider.dispose();
       gutter.remove();
-      left.element.remove();
-      right.element.remove();
+      parts.left.element.remove();
+      parts.right.element.remove();
       delete host.dataset.layout;
     },
   };

@@ -41,6 +41,30 @@ async function shareCode(ex: Exercise, ws: Workspace, saveUrl: (code: string) =>
   ws.shareResult(copied ? 'Link copied: it opens this exercise with your code.' : 'Copy this link: it opens this exercise with your code.', link);
 }
 
+interface StartDeps {
+  ctx: PageContext;
+  state: PageState;
+  problems: string[];
+  load(id: string, code: ShaderPair): void;
+  loadSaved(id: string): void;
+  saveUrl(code: string): void;
+  gone(): boolean;
+}
+
+/** Opens the link's exercise with its shared code, or — refused in words — the URL's exercise with the student's own. */
+async function startFromLink(linkCode: string, { ctx, state, problems, load, loadSaved, saveUrl, gone }: StartDeps): Promise<void> {
+  const fromState = state.values.ex as string;
+  if (!linkCode) return loadSaved(fromState);
+  const decoded = await decodeShare(linkCode);
+  if (gone()) return;
+  const shared = decoded.ok ? EXERCISES.find((e) => e.id === decoded.value.exercise) : undefined;
+  if (decoded.ok && shared) return load(shared.id, decoded.value);
+  problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
+  ctx.report(problems);
+  saveUrl('');
+  loadSaved(fromState);
+}
+
 /** One student at one exercise: the editors, the checks, hints, solution, progress and sharing. */
 export function createSession({ ctx, state, problems, work, side, shown }: SessionDeps) {
   const grader = new Grader();
@@ -121,18 +145,7 @@ export function createSession({ ctx, state, problems, work, side, shown }: Sessi
 
   return {
     /** The URL's exercise, with the shared code of its link (checked first) or the student's own. */
-    async start(linkCode: string) {
-      const fromState = state.values.ex as string;
-      if (!linkCode) return loadSaved(fromState);
-      const decoded = await decodeShare(linkCode);
-      if (disposed) return;
-      const shared = decoded.ok ? EXERCISES.find((e) => e.id === decoded.value.exercise) : undefined;
-      if (decoded.ok && shared) return load(shared.id, decoded.value);
-      problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
-      ctx.report(problems);
-      saveUrl('');
-      loadSaved(fromState);
-    },
+    start: (linkCode: string) => startFromLink(linkCode, { ctx, state, problems, load, loadSaved, saveUrl, gone: () => disposed }),
     dispose() {
       disposed = true;
       window.clearTimeout(timer);
