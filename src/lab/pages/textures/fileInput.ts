@@ -1,5 +1,5 @@
 import type { Texture } from 'three';
-import { ImageFileError, IMAGE_TYPES, textureFromFile } from '../../../textures/imageFile';
+import { ImageFileError, IMAGE_TYPES, textureFromFile } from './imageFile';
 
 /**
  * Loading the user's own image: a hidden file input (opened from the panel) and drag and

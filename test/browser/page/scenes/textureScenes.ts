@@ -21,7 +21,7 @@ import { TextureMaterial, type TextureMaterialOptions } from '../../../../src/ma
 import { mipColorTexture } from '../../../../src/textures/mipColors';
 import { checkerboardTexture } from '../../../../src/textures/checkerboard';
 import { bakePattern } from '../../../../src/textures/bakePattern';
-import { textureFromFile } from '../../../../src/textures/imageFile';
+import { textureFromFile } from '../../../../src/lab/pages/textures/imageFile';
 import { loadPhoto } from '../../../../src/lab/assets/photo';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
