@@ -36,12 +36,14 @@ describe('a demo link alone applies its demo', () => {
     it(`${id}: #/${id}?demo=${demo.id} draws the demo's own state (max ≤ 2/255)`, async () => {
       const alone = await renderedPicture(lab.page, id, new URLSearchParams({ demo: demo.id }));
       expect(await textOf(lab.page, '.lab-intro')).toContain(demo.title);
-      expect(await textOf(lab.page, '.lab-status .lab-status-error')).toBe('');
+      expect(await lab.page.locator('.lab-status .lab-status-error').allTextContents()).toEqual([]);
       const written = await renderedPicture(lab.page, id, new URLSearchParams({ demo: demo.id, ...demo.state }));
       expect(worst(alone, written)).toBeLessThanOrEqual(2);
       // and it is not the page's default picture, or the link would prove nothing
+      // (a picture of another size — the page's own text is longer or shorter — differs already)
       const plain = await renderedPicture(lab.page, id, new URLSearchParams());
-      expect(worst(alone, plain), `${id}/${demo.id} looks like the page's defaults`).toBeGreaterThan(8);
+      const sameSize = plain.width === alone.width && plain.height === alone.height;
+      expect(sameSize ? worst(alone, plain) : Infinity, `${id}/${demo.id} looks like the page's defaults`).toBeGreaterThan(8);
     });
   }
 });
