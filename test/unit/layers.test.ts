@@ -146,6 +146,19 @@ describe('layers', () => {
     expect(forbiddenEdges(files)).toEqual([]);
   });
 
+  // The lab is the library's first user: it reaches the materials, textures and GLSL through
+  // the public API (src/index.ts, and the twins' src/reference), never by a module's own path.
+  // The option machinery (src/params: schemas, URL forms) is shared with the lab on purpose.
+  it('the lab uses the materials, textures and GLSL through the public API only', () => {
+    const INTERNAL = ['src/materials/', 'src/textures/', 'src/glsl/'];
+    const reaching = repoFiles()
+      .filter((f) => f.path.startsWith('src/lab/'))
+      .flatMap((f) => importsOf(f.path, f.source).map((i) => ({ at: `${f.path}:${i.line}`, target: resolveSpecifier(f.path, i.specifier) ?? '' })))
+      .filter(({ target }) => INTERNAL.some((dir) => target.startsWith(dir)))
+      .map(({ at, target }) => `${at} imports ${target}`);
+    expect(reaching).toEqual([]);
+  });
+
   it('resolves relative and root-relative specifiers against the importing file', () => {
     expect(resolveSpecifier('bench/page/main.ts', '../../tools/page/registerScenes')).toBe('tools/page/registerScenes');
     expect(resolveSpecifier('tools/cli/main.ts', '/src/lab/pages/x/index.ts')).toBe('src/lab/pages/x/index.ts');

@@ -1,5 +1,5 @@
 import { DataTexture, FloatType, LinearFilter, LinearMipmapLinearFilter, RepeatWrapping, RGBAFormat, SRGBColorSpace, UnsignedByteType } from 'three';
-import { linearToSRGB } from '../../reference/output';
+import { linearToSRGB } from '../../reference';
 
 /**
  * Natural photographs for the lab's texture demos (and the tests and benchmarks that

@@ -1,5 +1,5 @@
 import type { Material } from 'three';
-import { expandShadingLabChunks } from '../../../materials/glslChunks';
+import { expandShadingLabChunks } from '../../../index';
 import { withLineNumbers } from '../../core/glslErrors';
 import type { Stage } from './state';
 

@@ -1,6 +1,5 @@
 import { type ShaderMaterial } from 'three';
-import { PhongModelMaterial } from '../../../materials/PhongModelMaterial';
-import { PatternMaterial } from '../../../materials/PatternMaterial';
+import { PatternMaterial, PhongModelMaterial } from '../../../index';
 import type { LIBRARY_MATERIALS } from './state';
 
 /** The library materials the page edits, configured to show what an edit changes. */

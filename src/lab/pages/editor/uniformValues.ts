@@ -1,6 +1,5 @@
 import { Color, type IUniform, type Texture } from 'three';
-import { checkerboardTexture } from '../../../textures/checkerboard';
-import { uvGridTexture } from '../../../textures/uvGrid';
+import { checkerboardTexture, uvGridTexture } from '../../../index';
 import type { TextureName, UniformControl } from '../../core/uniformControls';
 
 /** The value a control holds, as the page keeps it (plain data: the export writes it out). */

@@ -1,5 +1,5 @@
 import type { ClaimRGB } from '../../core/page';
-import { srgbToLinear, toSRGB8 } from '../../../reference/output';
+import { srgbToLinear, toSRGB8 } from '../../../reference';
 
 type RGB = [number, number, number];
 
