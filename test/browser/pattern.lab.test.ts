@@ -2,31 +2,18 @@
 // rendered signal for that state (never after a fixed wait), and held against what it must be:
 // the pattern's own colours, the two renders the split view composes, the sphere's silhouette,
 // fwidth's edge for blur 1 px, and the printed error statistics against the heat map's pixels.
-import { chromium } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it, inject } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openLab } from './harness/page';
 import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 
-type Lab = Awaited<ReturnType<typeof openLabPatiently>>;
+type Lab = Awaited<ReturnType<typeof openLab>>;
 let lab: Lab;
 const W = 960;
 const H = 640;
 
-// openLab (harness/page.ts) with a navigation timeout for a loaded machine: the dev server
-// transforms every module on the first load, which can outlast playwright's default 30 s.
-async function openLabPatiently(hash: string, size: { width: number; height: number }) {
-  const browser = await chromium.connect(inject('wsEndpoint'));
-  const page = await browser.newPage({ viewport: size });
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`, { timeout: 170_000 });
-  await page.waitForSelector('.lab-viewport canvas', { timeout: 60_000 });
-  if (!(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')))) throw new Error('Chromium gave no WebGL2 context: the lab needs WebGL2.');
-  return { page, browser, errors, close: () => browser.close() };
-}
-
 beforeAll(async () => {
-  lab = await openLabPatiently('#/procedural', { width: W, height: H });
+  lab = await openLab('#/procedural', { width: W, height: H });
 });
 afterAll(async () => lab?.close());
 

@@ -3,29 +3,16 @@
 // does, a control draws exactly what the same URL state draws, and a bad file or URL value is
 // reported as text while the picture stays exactly as it was.
 import { PNG } from 'pngjs';
-import { chromium } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it, inject } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { openLab } from './harness/page';
 import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 
-type Lab = Awaited<ReturnType<typeof openLabPatiently>>;
+type Lab = Awaited<ReturnType<typeof openLab>>;
 let lab: Lab;
 
-// openLab (harness/page.ts) with a navigation timeout for a loaded machine: the dev server
-// transforms every module on the first load, which can outlast playwright's default 30 s.
-async function openLabPatiently(hash: string, size: { width: number; height: number }) {
-  const browser = await chromium.connect(inject('wsEndpoint'));
-  const page = await browser.newPage({ viewport: size });
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`, { timeout: 170_000 });
-  await page.waitForSelector('.lab-viewport canvas', { timeout: 60_000 });
-  if (!(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')))) throw new Error('Chromium gave no WebGL2 context: the lab needs WebGL2.');
-  return { page, browser, errors, close: () => browser.close() };
-}
-
 beforeAll(async () => {
-  lab = await openLabPatiently('#/textures', { width: 1280, height: 800 });
+  lab = await openLab('#/textures', { width: 1280, height: 800 });
 });
 afterAll(async () => lab?.close());
 
