@@ -23,6 +23,9 @@ function mount(ctx: PageContext): () => void {
   const page = el('div', 'ex-page');
   const work = el('div', 'ex-work');
   const side = el('div', 'ex-results');
+  // It scrolls: reachable from the keyboard, and named (axe: scrollable-region-focusable).
+  side.tabIndex = 0;
+  side.setAttribute('aria-label', 'Check results');
   page.append(work, side);
   ctx.viewport.append(page);
   const session = createSession({ ctx, state, problems: [...state.problems], work, side, shown: () => signal.raise() });
