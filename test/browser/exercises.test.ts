@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { chromium, type Page } from 'playwright-core';
-import { inject } from 'vitest';
+import type { Page } from 'playwright-core';
+import { openLab } from './harness/page';
 import { EXERCISES } from '../../src/lab/pages/exercises/data';
 import { encodeShare, SHARE_MAX_LENGTH } from '../../src/lab/pages/exercises/shareLink';
 import type { ShaderPair } from '../../src/lab/pages/exercises/types';
@@ -13,19 +13,6 @@ import type { ShaderPair } from '../../src/lab/pages/exercises/types';
 
 const SLOW = { timeout: 150_000 };
 
-/**
- * The lab at a route, as the harness's openLab, with the load itself given time: the lab's
- * first load transforms every page and CodeMirror on a busy machine (over 30 s measured).
- */
-async function openLab(hash: string) {
-  const browser = await chromium.connect(inject('wsEndpoint'));
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  const errors: string[] = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`, SLOW);
-  if (!(await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2')))) throw new Error('Chromium gave no WebGL2 context: the lab needs WebGL2.');
-  return { page, errors, close: () => browser.close() };
-}
 type Lab = Awaited<ReturnType<typeof openLab>>;
 /** The reference solution against the library's material: its worst pixel, in /255, in any view (measured: see the report). */
 const SOLUTION_MAX = 2;

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { openLabPatiently } from './labOpen';
+import { openLab } from './harness/page';
 import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 import { decodeSrgb, srgb8 } from '../shared/srgb';
@@ -11,12 +11,12 @@ import { PHONG_MODEL_SCHEMA } from '../../src/index';
 // after a mount; two animation frames after a change that does not remount) — never after a
 // fixed delay. Pictures are compared with the model written out here, pixel by pixel, in /255.
 
-type Lab = Awaited<ReturnType<typeof openLabPatiently>>;
+type Lab = Awaited<ReturnType<typeof openLab>>;
 type RGB = readonly [number, number, number];
 let lab: Lab;
 
 beforeAll(async () => {
-  lab = await openLabPatiently('#/lighting', { width: 1100, height: 720 });
+  lab = await openLab('#/lighting', { width: 1100, height: 720 });
 });
 afterAll(async () => lab?.close());
 

@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { openLabPatiently } from './labOpen';
+import { openLab } from './harness/page';
 import { renderedPicture, type Picture } from './harness/demoClaims';
 import { textOf } from './harness/labPage';
 
@@ -9,7 +9,7 @@ import { textOf } from './harness/labPage';
 // on the page's own signals — document.body.dataset.rendered and the frame counter on the
 // program overlay — never on fixed timeouts (SwiftShader frames take seconds).
 
-type Lab = Awaited<ReturnType<typeof openLabPatiently>>;
+type Lab = Awaited<ReturnType<typeof openLab>>;
 let lab: Lab;
 
 const OVERLAY = '.scene-programs';
@@ -63,7 +63,7 @@ function notBackground(p: Picture): number {
 }
 
 beforeAll(async () => {
-  lab = await openLabPatiently('#/scene', { width: 1100, height: 720 });
+  lab = await openLab('#/scene', { width: 1100, height: 720 });
   await lab.page.waitForFunction(() => document.body.dataset.rendered === 'scene', null, SLOW);
 }, 200_000);
 afterAll(async () => lab?.close());

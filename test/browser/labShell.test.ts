@@ -4,7 +4,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { PNG } from 'pngjs';
 import type { Page } from 'playwright-core';
-import { openLabPatiently as openLab } from './labOpen';
+import { openLab } from './harness/page';
 import { meanDiff, textOf } from './harness/labPage';
 import { presets } from '../../src/lab/pages/lighting/presets';
 

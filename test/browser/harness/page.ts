@@ -59,15 +59,19 @@ export async function openHarness(path = '/test/browser/page/index.html'): Promi
   };
 }
 
-/** Opens the lab itself (src/lab) at a route, and waits until its canvas is drawing. */
+/**
+ * Opens the lab itself (src/lab) at a route, and waits for the page's rendered signal (its
+ * first complete frame, or first verdict). Fails, never skips, without WebGL2.
+ */
 export async function openLab(hash: string, size = { width: 1280, height: 800 }) {
   const browser = await chromium.connect(inject('wsEndpoint'));
   const page = await browser.newPage({ viewport: size });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(`${inject('baseURL')}/src/lab/index.html${hash}`, { waitUntil: 'commit', timeout: START_TIMEOUT });
-  await page.waitForSelector('.lab-viewport canvas', { timeout: START_TIMEOUT });
+  await page.waitForSelector('.lab-nav', { timeout: START_TIMEOUT });
   const webgl2 = await page.evaluate(() => !!document.createElement('canvas').getContext('webgl2'));
   if (!webgl2) throw new Error('Chromium gave no WebGL2 context: the lab needs WebGL2.');
+  await page.waitForFunction(() => !!document.body.dataset.rendered, null, { timeout: START_TIMEOUT });
   return { page, browser, errors, close: () => browser.close() };
 }
