@@ -51,15 +51,18 @@ export interface SceneBenchSetup {
 export interface SceneFrameSamples {
   /** ms inside renderer.render (performance.now around the call). */
   js: number[];
-  /** ms per frame on the GPU (timer query) or the render + sync wall time (see gpuTiming). */
-  gpu: number[];
-  /** Wall time of render + gl.finish() + 1-pixel readPixels, ms (the same as gpu without a timer query). */
+  /** Wall time of render + gl.finish() + 1-pixel readPixels, ms. */
   wall: number[];
-  /** Frames whose timer query was discarded (GPU_DISJOINT_EXT): not in `gpu`. */
-  disjoint: number;
   /** renderer.info.render of the last frame: draw calls (shadow passes included) and triangles. */
   calls: number;
   triangles: number;
+}
+
+export interface SceneGpuSamples {
+  /** ms per frame on the GPU (timer query) or the render + sync wall time (see gpuTiming). */
+  gpu: number[];
+  /** Frames whose timer query was discarded (GPU_DISJOINT_EXT): not in `gpu`. */
+  disjoint: number;
 }
 
 interface TimerQueryExt {
@@ -79,6 +82,8 @@ interface State {
   geometries: BufferGeometry[];
   current: SceneVariant | null;
   pixel: Uint8Array;
+  /** The last sceneBenchFrames call's timer queries, or its wall times without a timer query (see sceneBenchGpuTimes). */
+  pending: { queries: WebGLQuery[]; wall: number[] };
 }
 
 /**
@@ -221,7 +226,7 @@ export function sceneBenchSetup(a: { width: number; height: number }): SceneBenc
   camera.position.set(0, 11, 17);
   camera.lookAt(0, 0, 0.5);
 
-  state = { renderer, gl, timer, scene, camera, meshes, materials, geometries, current: null, pixel: new Uint8Array(4) };
+  state = { renderer, gl, timer, scene, camera, meshes, materials, geometries, current: null, pixel: new Uint8Array(4), pending: { queries: [], wall: [] } };
   const lights: Record<string, number> = {};
   let shadowed = 0;
   scene.traverse((o) => {
@@ -239,10 +244,11 @@ const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 /**
  * Renders `frames` frames of a variant after `warmup` untimed ones. Each frame: performance.now()
  * around renderer.render (JavaScript), then gl.finish() and a 1-pixel readPixels (see sync) so no
- * frame queues behind another; GPU time from a TIME_ELAPSED_EXT query around the render where the
- * context has one, otherwise the wall time of render + finish + readPixels.
+ * frame queues behind another; a TIME_ELAPSED_EXT query around the render where the context has
+ * one, its results left for sceneBenchGpuTimes — so that this call's main-thread CPU time (which
+ * the bench reads around it) holds the frames and not the polling for query results.
  */
-export async function sceneBenchFrames(a: { variant: SceneVariant; frames: number; warmup: number }): Promise<SceneFrameSamples> {
+export function sceneBenchFrames(a: { variant: SceneVariant; frames: number; warmup: number }): SceneFrameSamples {
   const s = must();
   assign(s, a.variant);
   const { renderer, gl, timer, scene, camera } = s;
@@ -250,14 +256,7 @@ export async function sceneBenchFrames(a: { variant: SceneVariant; frames: numbe
     renderer.render(scene, camera);
     sync(s);
   }
-  // three logs a shader that does not compile or link and draws nothing: make that an error here.
-  // (program.diagnostics: set on first use while renderer.debug.checkShaderErrors is on; not in @types/three.)
-  type Diagnosed = { name: string; cacheKey: string; diagnostics?: { runnable: boolean; programLog: string; vertexShader: { log: string }; fragmentShader: { log: string } } };
-  const broken = ((renderer.info.programs ?? []) as unknown as Diagnosed[]).find((p) => p.diagnostics && !p.diagnostics.runnable);
-  if (broken) {
-    const d = broken.diagnostics!;
-    throw new Error(`program "${programLabel(broken)}" does not compile or link: ${[d.programLog, d.fragmentShader.log, d.vertexShader.log].join(' ').trim().slice(0, 400)}`);
-  }
+  throwIfBroken(renderer);
   const js: number[] = [];
   const wall: number[] = [];
   const queries: WebGLQuery[] = [];
@@ -277,9 +276,28 @@ export async function sceneBenchFrames(a: { variant: SceneVariant; frames: numbe
     js.push(t1 - t0);
     wall.push(t2 - t0);
   }
-  const info = { calls: renderer.info.render.calls, triangles: renderer.info.render.triangles };
-  if (!timer) return { js, gpu: wall, wall, disjoint: 0, ...info };
+  s.pending.queries.forEach((q) => gl.deleteQuery(q));
+  s.pending = { queries, wall };
+  return { js, wall, calls: renderer.info.render.calls, triangles: renderer.info.render.triangles };
+}
 
+// three logs a shader that does not compile or link and draws nothing: make that an error here.
+// (program.diagnostics: set on first use while renderer.debug.checkShaderErrors is on; not in @types/three.)
+function throwIfBroken(renderer: WebGLRenderer): void {
+  type Diagnosed = { name: string; cacheKey: string; diagnostics?: { runnable: boolean; programLog: string; vertexShader: { log: string }; fragmentShader: { log: string } } };
+  const broken = ((renderer.info.programs ?? []) as unknown as Diagnosed[]).find((p) => p.diagnostics && !p.diagnostics.runnable);
+  if (!broken) return;
+  const d = broken.diagnostics!;
+  throw new Error(`program "${programLabel(broken)}" does not compile or link: ${[d.programLog, d.fragmentShader.log, d.vertexShader.log].join(' ').trim().slice(0, 400)}`);
+}
+
+/** The GPU times of the last sceneBenchFrames call: its timer queries' results, or its wall times without a timer query. */
+export async function sceneBenchGpuTimes(): Promise<SceneGpuSamples> {
+  const s = must();
+  const { gl, timer } = s;
+  const { queries, wall } = s.pending;
+  s.pending = { queries: [], wall: [] };
+  if (!timer) return { gpu: wall, disjoint: 0 };
   // Query results become available only after control returns to the event loop.
   const gpu: number[] = [];
   let disjoint = 0;
@@ -298,7 +316,7 @@ export async function sceneBenchFrames(a: { variant: SceneVariant; frames: numbe
     else gpu.push((gl.getQueryParameter(q, gl.QUERY_RESULT) as number) / 1e6);
     gl.deleteQuery(q);
   }
-  return { js, gpu, wall, disjoint, ...info };
+  return { gpu, disjoint };
 }
 
 export interface ProgramCounts {

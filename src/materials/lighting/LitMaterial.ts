@@ -3,10 +3,9 @@ import type { ParamValue, Schema } from '../../params/schema';
 import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
 import { registerShadingLabChunks } from '../glslChunks';
-import { LightPack, lightPackFor, type FixedLight, type LightUniforms } from './lightPack';
+import { lightPackFor, MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
-import { createShadowUniforms } from './shadowSlots';
 
 const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   specularModel: (v) => ['SL_SPECULAR_PHONG', v === 'phong'],
@@ -18,7 +17,6 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   ambient: (v) => ['SL_OWN_AMBIENT', v !== null],
 };
 const UNROLLED_COUNT = 'SL_UNROLLED_LIGHT_COUNT';
-const LIGHT_UNIFORM_NAMES = Object.keys({ slAmbientLight: 0, slHemisphereGradient: 0, slProbeQuadratic: 0, slLightData: 0, slLightCount: 0, ...createShadowUniforms() }) as (keyof LightUniforms)[];
 
 // renderer.shadowMap.type → the filter define (three's generateShadowMapTypeDefine: PCF unless Basic or VSM).
 const shadowTypeDefine = (type: number): string => (type === BasicShadowMap ? 'SL_SHADOWMAP_BASIC' : type === VSMShadowMap ? 'SL_SHADOWMAP_VSM' : 'SL_SHADOWMAP_PCF');
@@ -35,7 +33,8 @@ const SHADOW_DEFINES = ['SL_SHADOWMAP_BASIC', 'SL_SHADOWMAP_VSM', 'SL_SHADOWMAP_
 export abstract class LitMaterial<Options extends object = object> extends SchemaMaterial<Options> {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
-  declare private ownPack: LightPack | null;
+  /** Packs of the material's own fixed lights, one per camera (see lightPackFor). */
+  declare private ownPacks: Map<Camera, LightPack>;
   declare readonly isLitMaterial: true;
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
@@ -59,14 +58,14 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     const { chunks, uniforms } = this.surface();
     this.uniforms = {
       ...createThreeUniforms(),
-      ...Object.fromEntries(LIGHT_UNIFORM_NAMES.map((k) => [k, { value: null }])),
+      ...Object.fromEntries(MATERIAL_LIGHT_UNIFORMS.map((k) => [k, { value: null }])),
       slAmbient: { value: new Color() },
       ...uniforms,
     };
     this.defines = {};
     this.lights = false; // our lights: three's would tie the program to the light count
     this.clipping = true;
-    Object.defineProperty(this, 'ownPack', { value: null, writable: true, configurable: true });
+    Object.defineProperty(this, 'ownPacks', { value: new Map(), writable: true, configurable: true });
     this.setDefine('SL_LIT', this.isLit());
     this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
     this.writeLightCount(0);
@@ -109,22 +108,32 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   }
 
   override dispose(): void {
-    this.ownPack?.dispose();
+    this.disposeOwnPacks();
     super.dispose();
   }
 
+  private disposeOwnPacks(): void {
+    this.ownPacks?.forEach((p) => p.dispose());
+    this.ownPacks?.clear();
+  }
+
   override copy(source: LitMaterial): this {
-    this.ownPack?.dispose();
+    this.disposeOwnPacks();
     return super.copy(source);
   }
 
   override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
     refreshThreeUniforms(this.uniforms, this as unknown as ThreeFields);
     this.followRenderer(renderer);
-    if (!this.isLit()) return;
+    if (!this.isLit()) {
+      // an unlit program has no block SlLights to bind
+      if (this.uniformsGroups.length > 0) this.uniformsGroups = [];
+      return;
+    }
     const fixed = this.params.fixedLights as unknown as FixedLight[];
-    const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, () => (this.ownPack ??= new LightPack()));
-    for (const k of LIGHT_UNIFORM_NAMES) this.uniforms[k].value = pack.uniforms[k].value;
+    const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, this.ownPacks);
+    for (const k of MATERIAL_LIGHT_UNIFORMS) this.uniforms[k].value = pack.uniforms[k].value;
+    if (this.uniformsGroups[0] !== pack.uniforms.block) this.uniformsGroups = [pack.uniforms.block];
     if (this.params.lightLoop === 'unrolled') this.writeLightCount(pack.count);
   }
 

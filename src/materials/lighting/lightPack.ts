@@ -5,6 +5,8 @@ import {
   Matrix3,
   Matrix4,
   RGBAFormat,
+  Uniform,
+  UniformsGroup,
   Vector3,
   type AmbientLight,
   type Camera,
@@ -43,16 +45,41 @@ export function createLightUniforms() {
   // RGBA float texels read with texelFetch only: no filtering, no mip-maps, no colour space.
   const lightData = new DataTexture(new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS), PACKED_LIGHT_FLOATS / 4, MAX_LIGHTS, RGBAFormat, FloatType);
   lightData.needsUpdate = true;
+  const { slShadowMap, slPointShadowMap, ...shadowBlock } = createShadowUniforms();
+  const block = {
+    slAmbientLight: new Uniform(new Color(0, 0, 0)),
+    slHemisphereGradient: new Uniform(new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0)),
+    slProbeQuadratic: new Uniform(Array.from({ length: 6 }, () => new Vector3())),
+    slShadowMatrix: new Uniform(shadowBlock.slShadowMatrix.value),
+    slShadowParams: new Uniform(shadowBlock.slShadowParams.value),
+    slShadowMapSize: new Uniform(shadowBlock.slShadowMapSize.value),
+  };
   return {
-    slAmbientLight: { value: new Color(0, 0, 0) },
-    slHemisphereGradient: { value: new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0) },
-    slProbeQuadratic: { value: Array.from({ length: 6 }, () => new Vector3()) },
+    ...block,
     slLightData: { value: lightData },
     slLightCount: { value: 0 },
-    ...createShadowUniforms(),
+    slShadowMap,
+    slPointShadowMap,
+    /** The uniform block SlLights (litShaders.ts declares it in this order). */
+    block: lightBlock(block),
   };
 }
 export type LightUniforms = ReturnType<typeof createLightUniforms>;
+
+/** The uniforms of LightUniforms that each material holds itself (samplers cannot live in a uniform block). */
+export const MATERIAL_LIGHT_UNIFORMS = ['slLightData', 'slLightCount', 'slShadowMap', 'slPointShadowMap'] as const;
+
+/**
+ * The lights' vectors and matrices as one uniform block, shared by every material that reads
+ * the pack: three uploads a block once per frame, and only what changed, where plain uniform
+ * arrays would be uploaded again before every draw (three caches no array uniform).
+ */
+function lightBlock(block: Record<string, Uniform>): UniformsGroup {
+  const group = new UniformsGroup();
+  group.setName('SlLights');
+  for (const u of Object.values(block)) group.add(u);
+  return group;
+}
 
 const KNOWN = ['isAmbientLight', 'isHemisphereLight', 'isDirectionalLight', 'isSpotLight', 'isPointLight', 'isLightProbe'];
 const warnedTypes = new Set<string>();
@@ -159,40 +186,50 @@ export class LightPack {
 
   dispose(): void {
     this.uniforms.slLightData.value.dispose();
+    this.uniforms.block.dispose();
   }
 }
 
 interface FramePacks {
   frame: number;
-  camera: Camera;
   lights: Light[];
   packs: Partial<Record<'view' | 'world', LightPack>>;
   fresh: Set<LightPack>;
 }
-const perScene = new WeakMap<Object3D, FramePacks>();
+// Per scene and camera: three uploads a uniform block once per frame, so each camera of a
+// frame (an ArrayCamera's, say) needs its own.
+const perScene = new WeakMap<Object3D, WeakMap<Camera, FramePacks>>();
 
 /** The scene's lights for this camera and frame, gathered once. */
 function framePacks(scene: Object3D, camera: Camera, renderer: WebGLRenderer): FramePacks {
   const frame = renderer.info.render.frame;
-  let f = perScene.get(scene);
-  if (!f) perScene.set(scene, (f = { frame: -1, camera, lights: [], packs: {}, fresh: new Set() }));
-  if (f.frame !== frame || f.camera !== camera) {
+  let cameras = perScene.get(scene);
+  if (!cameras) perScene.set(scene, (cameras = new WeakMap()));
+  let f = cameras.get(camera);
+  if (!f) cameras.set(camera, (f = { frame: -1, lights: [], packs: {}, fresh: new Set() }));
+  if (f.frame !== frame) {
     f.frame = frame;
-    f.camera = camera;
     f.lights = gatherLights(scene, camera);
     f.fresh.clear();
   }
   return f;
 }
 
+function ownPack(own: Map<Camera, LightPack>, camera: Camera): LightPack {
+  let pack = own.get(camera);
+  if (!pack) own.set(camera, (pack = new LightPack()));
+  return pack;
+}
+
 /**
  * The pack a material reads: shared by every material of the scene in this lighting space,
- * or the material's own `own` pack when it has fixed lights of its own; either is packed
- * (and uploaded if changed) once per scene, camera and frame, however many meshes it draws.
+ * or the material's own pack for this camera (kept in `own`) when it has fixed lights of its own;
+ * either is packed (and uploaded if changed) once per scene, camera and frame, however many
+ * meshes it draws.
  */
-export function lightPackFor(scene: Object3D, camera: Camera, renderer: WebGLRenderer, space: 'view' | 'world', fixed: readonly FixedLight[], own: () => LightPack): LightPack {
+export function lightPackFor(scene: Object3D, camera: Camera, renderer: WebGLRenderer, space: 'view' | 'world', fixed: readonly FixedLight[], own: Map<Camera, LightPack>): LightPack {
   const f = framePacks(scene, camera, renderer);
-  const pack = fixed.length > 0 ? own() : (f.packs[space] ??= new LightPack());
+  const pack = fixed.length > 0 ? ownPack(own, camera) : (f.packs[space] ??= new LightPack());
   if (!f.fresh.has(pack)) {
     pack.update(f.lights, renderer, camera, space, fixed);
     f.fresh.add(pack);

@@ -1,12 +1,18 @@
 import { expandShadingLabChunks } from '../glslChunks';
-import { shadowPars } from './shadowShaders';
+import { NO_SHADOW_SLOT, shadowPars } from './shadowShaders';
 
-// The lights' uniforms (read by sl_phongSceneLights, sl_phongLightSlot, sl_probeIrradiance),
-// declared here: library files declare none.
+// The lights' uniforms (read by sl_phongSceneLights, sl_phongLightSlot, sl_probeIrradiance and
+// the shadow code), declared here: library files declare none. The block's members in the
+// order of LightPack's UniformsGroup (lightPack.ts), which lays them out as std140 does.
 const LIGHT_UNIFORMS = /* glsl */ `
-uniform vec3 slAmbientLight;
-uniform mat3 slHemisphereGradient;
-uniform vec3 slProbeQuadratic[ 6 ];
+layout(std140) uniform SlLights {
+  vec3 slAmbientLight;
+  mat3 slHemisphereGradient;
+  vec3 slProbeQuadratic[ 6 ];
+  mat4 slShadowMatrix[ ${NO_SHADOW_SLOT} ];
+  vec4 slShadowParams[ ${NO_SHADOW_SLOT} ]; // x intensity (0 for an empty slot), y bias, z normalBias, w radius
+  vec4 slShadowMapSize[ ${NO_SHADOW_SLOT} ]; // xy map size; zw the shadow camera's near and far (point lights)
+};
 uniform highp sampler2D slLightData;
 uniform int slLightCount;
 `;

@@ -71,11 +71,7 @@ uniform samplerCube slPointShadowMap[${SHADOW_SLOTS_POINT}];
 #define SL_SHADOW_2D sampler2D
 #define SL_SHADOW_CUBE samplerCube
 #endif
-uniform mat4 slShadowMatrix[${NO_SHADOW_SLOT}];
-// x intensity (0 for an empty slot), y bias, z normalBias, w radius
-uniform vec4 slShadowParams[${NO_SHADOW_SLOT}];
-// xy map size; zw the shadow camera's near and far (point lights)
-uniform vec4 slShadowMapSize[${NO_SHADOW_SLOT}];
+// slShadowMatrix, slShadowParams and slShadowMapSize: in the block SlLights (litShaders.ts)
 
 float slShadowFactor2D(SL_SHADOW_2D map, int i, vec3 worldPosition, vec3 worldNormal) {
   vec4 p = slShadowParams[i];
