@@ -1,18 +1,22 @@
 // npm run bench -- scene: a whole scene — 100 meshes, eight lights of every kind (two casting
 // PCF shadows), fog — drawn with three's MeshPhongMaterial(P) and with our
 // PhongModelMaterial({ brdf: 'three', ...P }), alternating blocks of frames in one run so drift
-// hits both alike. Per variant: JavaScript ms/frame (the main thread's CPU time per frame, and
-// the wall time inside renderer.render beside it) and GPU ms/frame (timer query where the
-// context has one, else render + gl.finish()). Writes bench/results/scene.md and scene.json.
+// hits both alike. Per variant: GPU ms/frame (timer query where the context has one, else
+// render + gl.finish()) at 640×400, and JavaScript ms/frame (inside renderer.render, and the
+// main thread's CPU time) in a second pass on a 64×40 canvas: the same draws and the same
+// JavaScript, without a CPU rasteriser drawing each variant's pixels on the same cores
+// meanwhile. Writes bench/results/scene.md and scene.json.
 import type { BenchContext, BenchPage } from './lib/context';
 import { mainThreadCpu } from './lib/mainThreadCpu';
 import { writeBenchResults } from './lib/provenance';
 import { median } from './lib/stats';
 import { sceneReport, type SceneRun, type SceneSamples } from './lib/sceneReport';
-import type { ImageDifference, ProgramCounts, SceneBenchSetup, SceneFrameSamples, SceneGpuSamples, SceneVariant } from './page/scenes/sceneBench';
+import type { GlCalls, ImageDifference, ProgramCounts, SceneBenchSetup, SceneFrameSamples, SceneGpuSamples, SceneVariant } from './page/scenes/sceneBench';
 
 const WIDTH = 640;
 const HEIGHT = 400;
+/** The canvas of the JavaScript pass: the same aspect (the camera is kept), a hundredth of the pixels. */
+const JS_SIZE = { width: 64, height: 40 };
 /** Rounds of A B (three, ours); each a block of FRAMES timed frames after BLOCK_WARMUP untimed ones. */
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 10);
 const FRAMES = 5;
@@ -36,23 +40,32 @@ export default async function sceneBench(ctx: BenchContext): Promise<void> {
   for (const v of VARIANTS) {
     if (setup.errors[v.key]) errors[v.key] = `constructor threw: ${setup.errors[v.key]}`;
   }
-  const { samples, programs } = await measure(page, errors, t0);
+  const cpu = await mainThreadCpu(page.page);
+  const programs: Partial<Record<SceneVariant, ProgramCounts | { error: string }>> = {};
+  const samples = await rounds(page, cpu, errors, 'GPU', t0, async (live) => {
+    for (const v of live) {
+      programs[v.key] = await page.call<ProgramCounts>('sceneBenchProgramsOnLightChange', { variant: v.key }).catch((e: unknown) => ({ error: e instanceof Error ? e.message.split('\n')[0] : String(e) }));
+    }
+  });
   // Like for like? The two images, compared (informational: the cost comparison assumes the same work).
   const difference = samples.three && samples.ours ? await page.call<ImageDifference>('sceneBenchImageDifference').catch(() => null) : null;
+  const glCalls: SceneRun['glCalls'] = {};
+  for (const v of VARIANTS.filter((x) => !errors[x.key])) glCalls[v.key] = await page.call<GlCalls>('sceneBenchGlCalls', { variant: v.key }).catch(() => undefined);
+  await page.call('sceneBenchResize', JS_SIZE);
+  const jsSamples = await rounds(page, cpu, errors, 'JavaScript', t0);
   await page.call('sceneBenchDispose');
   await page.close();
 
-  const run: SceneRun = { setup, samples, errors, programs, difference, variants: VARIANTS, webglRenderer: (await ctx.provenance()).webgl?.renderer ?? '' };
-  const config = { width: WIDTH, height: HEIGHT, rounds: ROUNDS, framesPerBlock: FRAMES, blockWarmup: BLOCK_WARMUP, warmup: WARMUP, targets: TARGET };
+  const run: SceneRun = { setup, samples, jsSamples, glCalls, errors, programs, difference, variants: VARIANTS, webglRenderer: (await ctx.provenance()).webgl?.renderer ?? '' };
+  const config = { width: WIDTH, height: HEIGHT, jsSize: JS_SIZE, rounds: ROUNDS, framesPerBlock: FRAMES, blockWarmup: BLOCK_WARMUP, warmup: WARMUP, targets: TARGET };
   const { markdown, figures } = sceneReport(run, config, (Date.now() - t0) / 1000);
-  console.log(await writeBenchResults(ctx, 'scene', markdown, { config, setup, gpuTiming: setup.gpuTiming, errors, samples, programs, imageDifference: difference, ...figures }));
+  console.log(await writeBenchResults(ctx, 'scene', markdown, { config, setup, gpuTiming: setup.gpuTiming, errors, samples, jsSamples, glCalls, programs, imageDifference: difference, ...figures }));
   if (!samples.three) throw new Error(`scene bench: three's MeshPhongMaterial side did not run: ${errors.three ?? 'no samples'}`);
   if (!samples.ours) throw new Error(`scene bench: our side did not run: ${errors.ours ?? 'no samples'} (results written with three's side only)`);
 }
 
-/** ROUNDS rounds of one block per variant (ABAB…), and mid-run what a shadowed light's coming and going compiles. */
-async function measure(page: BenchPage, errors: Partial<Record<SceneVariant, string>>, t0: number) {
-  const cpu = await mainThreadCpu(page.page);
+/** ROUNDS rounds of one block per variant (ABAB…); `midRun` after the middle round. */
+async function rounds(page: BenchPage, cpu: () => Promise<number>, errors: Partial<Record<SceneVariant, string>>, pass: string, t0: number, midRun?: (live: typeof VARIANTS) => Promise<void>) {
   const live = () => VARIANTS.filter((v) => !errors[v.key]);
   // A shader that does not compile, or a throw while drawing: report it and go on with the other variant.
   const guarded = async <T>(v: SceneVariant, work: () => Promise<T>): Promise<T | null> => {
@@ -66,20 +79,15 @@ async function measure(page: BenchPage, errors: Partial<Record<SceneVariant, str
   };
   for (const v of live()) await guarded(v.key, () => page.call('sceneBenchFrames', { variant: v.key, frames: 0, warmup: WARMUP }));
   const samples: Partial<Record<SceneVariant, SceneSamples>> = {};
-  const programs: Partial<Record<SceneVariant, ProgramCounts | { error: string }>> = {};
   for (let round = 0; round < ROUNDS; round++) {
     for (const v of live()) {
       const b = await guarded(v.key, () => block(page, cpu, v.key));
       if (b) addBlock((samples[v.key] ??= { js: [], gpu: [], wall: [], cpu: [], blockJs: [], blockGpu: [], disjoint: 0, calls: 0, triangles: 0 }), b);
     }
-    if (round === Math.floor(ROUNDS / 2) - 1) {
-      for (const v of live()) {
-        programs[v.key] = await page.call<ProgramCounts>('sceneBenchProgramsOnLightChange', { variant: v.key }).catch((e: unknown) => ({ error: e instanceof Error ? e.message.split('\n')[0] : String(e) }));
-      }
-    }
-    console.log(`round ${round + 1}/${ROUNDS} (${((Date.now() - t0) / 1000).toFixed(0)} s)`);
+    if (midRun && round === Math.floor(ROUNDS / 2) - 1) await midRun(live());
+    console.log(`${pass} round ${round + 1}/${ROUNDS} (${((Date.now() - t0) / 1000).toFixed(0)} s)`);
   }
-  return { samples, programs };
+  return samples;
 }
 
 type Block = SceneFrameSamples & SceneGpuSamples & { cpu: number };

@@ -402,6 +402,46 @@ export function sceneBenchImageDifference(): ImageDifference {
   return { meanAbs: sum / (pixels * 3), maxAbs: max, fractionOver8: over / pixels };
 }
 
+/**
+ * Resizes the canvas, the camera kept as it is: the same draws, the same JavaScript work in
+ * renderer.render, with less fragment work for the rasteriser (see scene.bench.ts).
+ */
+export function sceneBenchResize(a: { width: number; height: number }): void {
+  must().renderer.setSize(a.width, a.height, false);
+}
+
+/**
+ * The WebGL calls one frame of a variant makes (untimed): every method of the context counted
+ * while renderer.render runs, then restored. Deterministic, unlike the clock: what the
+ * JavaScript asks of the GPU process, call by call.
+ */
+export interface GlCalls {
+  total: number;
+  byName: Record<string, number>;
+}
+
+export function sceneBenchGlCalls(a: { variant: SceneVariant }): GlCalls {
+  const s = must();
+  assign(s, a.variant);
+  const gl = s.gl as unknown as Record<string, unknown>;
+  const byName: Record<string, number> = {};
+  const names = Object.getOwnPropertyNames(WebGL2RenderingContext.prototype).filter((k) => k !== 'constructor' && typeof gl[k] === 'function');
+  for (const k of names) {
+    const f = (gl[k] as (...x: unknown[]) => unknown).bind(gl);
+    gl[k] = (...x: unknown[]) => {
+      byName[k] = (byName[k] ?? 0) + 1;
+      return f(...x);
+    };
+  }
+  try {
+    s.renderer.render(s.scene, s.camera);
+  } finally {
+    for (const k of names) delete gl[k]; // the prototype's methods again
+  }
+  sync(s);
+  return { total: Object.values(byName).reduce((x, y) => x + y, 0), byName };
+}
+
 /** One frame of a variant as a PNG data URL (for looking at the scene; not timed). */
 export function sceneBenchSnapshot(a: { variant: SceneVariant }): string {
   const s = must();

@@ -35,6 +35,8 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   declare private templates: { vertex: string; fragment: string; count: number };
   /** Packs of the material's own fixed lights, one per camera (see lightPackFor). */
   declare private ownPacks: Map<Camera, LightPack>;
+  /** What the last draw bound (see onBeforeRender): the pack, and the renderer's shadow state as one number. */
+  declare private bound: { pack: LightPack | null; shadowState: number };
   declare readonly isLitMaterial: true;
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
@@ -66,6 +68,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.lights = false; // our lights: three's would tie the program to the light count
     this.clipping = true;
     Object.defineProperty(this, 'ownPacks', { value: new Map(), writable: true, configurable: true });
+    Object.defineProperty(this, 'bound', { value: { pack: null, shadowState: -1 }, writable: true, configurable: true });
     this.setDefine('SL_LIT', this.isLit());
     this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
     this.writeLightCount(0);
@@ -128,18 +131,26 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     if (!this.isLit()) {
       // an unlit program has no block SlLights to bind
       if (this.uniformsGroups.length > 0) this.uniformsGroups = [];
+      this.bound.pack = null;
       return;
     }
     const fixed = this.params.fixedLights as unknown as FixedLight[];
     const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, this.ownPacks);
-    for (const k of MATERIAL_LIGHT_UNIFORMS) this.uniforms[k].value = pack.uniforms[k].value;
-    if (this.uniformsGroups[0] !== pack.uniforms.block) this.uniformsGroups = [pack.uniforms.block];
+    // The pack's own uniform objects, shared, so that a draw with the same pack as the last one costs nothing here.
+    if (pack !== this.bound.pack) {
+      this.bound.pack = pack;
+      for (const k of MATERIAL_LIGHT_UNIFORMS) this.uniforms[k] = pack.uniforms[k];
+      this.uniformsGroups = [pack.uniforms.block];
+    }
     if (this.params.lightLoop === 'unrolled') this.writeLightCount(pack.count);
   }
 
   // Renderer features that change our program, once each, as they change three's: shadows on or off, and their filter.
   private followRenderer(renderer: WebGLRenderer): void {
     const shadows = renderer.shadowMap.enabled && this.isLit();
+    const state = shadows ? renderer.shadowMap.type + 1 : 0;
+    if (state === this.bound.shadowState) return;
+    this.bound.shadowState = state;
     this.setDefine('SL_SHADOWS', shadows);
     const type = shadowTypeDefine(renderer.shadowMap.type);
     for (const d of SHADOW_DEFINES) this.setDefine(d, shadows && d === type);

@@ -71,7 +71,8 @@ export const SURFACE_COLOR_MAP = /* glsl */ `
  * - `fragmentPars`: declarations; `fragmentMap` replaces three's `#include <map_fragment>`
  *   and must multiply `diffuseColor` by the surface and set `slAmbientSurface` (the part of
  *   the colour an own ambient colour c_a multiplies). Without it three's map_fragment runs.
- *   It may read `vSlUv`, the geometry's uv.
+ *   It may read `vSlUv`, the geometry's uv (passed only to a surface that reads it: an unread
+ *   attribute still costs three a vertex-array check on every draw).
  * - `vertexPars`, `vertexBegin`: the vertex stage; vertexBegin runs after three's
  *   begin_vertex/morph/skinning/displacement chunks and may change `transformed`
  *   (object space) using `objectNormal`. A height map goes here.
@@ -127,11 +128,15 @@ const VERTEX_LIGHTING = /* glsl */ `
 #endif
 `;
 
+/** Whether the surface reads the geometry's uv as vSlUv. */
+const readsUv = (surface: SurfaceChunks): boolean => Object.values(surface).some((chunk) => chunk?.includes('vSlUv'));
+
 /** three's meshphong vertex shader, chunk for chunk, with the lighting space and Gouraud lighting added. */
 export function litVertexShader(surface: SurfaceChunks): string {
+  const uv = readsUv(surface);
   return /* glsl */ `#define PHONG
 varying vec3 vViewPosition;
-varying vec2 vSlUv;
+${uv ? 'varying vec2 vSlUv;' : ''}
 varying vec3 vSlWorldPosition;
 varying vec3 vSlShadowNormal;
 #include <common>
@@ -149,7 +154,7 @@ varying vec3 vSlShadowNormal;
 ${VERTEX_LIGHTING_PARS}
 ${surface.vertexPars ?? ''}
 void main() {
-  vSlUv = uv;
+${uv ? '  vSlUv = uv;' : ''}
 #include <uv_vertex>
 #include <color_vertex>
 #include <morphcolor_vertex>
@@ -275,6 +280,7 @@ const PHONG_MAP = /* glsl */ `
 
 /** three's meshphong fragment shader, chunk for chunk, with our lights and the material's surface. */
 export function litFragmentShader(surface: SurfaceChunks): string {
+  const uv = readsUv(surface);
   return /* glsl */ `#define PHONG
 uniform vec3 diffuse;
 uniform vec3 emissive;
@@ -282,7 +288,7 @@ uniform vec3 specular;
 uniform float shininess;
 uniform float opacity;
 varying vec3 vViewPosition;
-varying vec2 vSlUv;
+${uv ? 'varying vec2 vSlUv;' : ''}
 varying vec3 vSlWorldPosition;
 varying vec3 vSlShadowNormal;
 #include <common>

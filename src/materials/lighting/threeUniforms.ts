@@ -50,7 +50,12 @@ function transform(map: Texture, uniform: { value: unknown }): void {
   (uniform.value as Matrix3).copy(map.matrix);
 }
 
-const MAPS = ['map', 'alphaMap', 'bumpMap', 'normalMap', 'displacementMap', 'emissiveMap', 'specularMap', 'lightMap', 'aoMap'] as const;
+// A set map: into its uniform, its transform into `${name}Transform` (names as three's).
+function refreshMap(u: Record<string, { value: unknown }>, name: string, map: Texture | null | undefined): void {
+  if (!map) return;
+  u[name].value = map;
+  transform(map, u[`${name}Transform`]);
+}
 const _m4 = new Matrix4();
 // three flips cube maps that are not render targets along x (WebGLMaterials' _m)
 const FLIP_X = new Matrix3().set(-1, 0, 0, 0, 1, 0, 0, 0, 1);
@@ -66,12 +71,16 @@ export function refreshThreeUniforms(u: Record<string, { value: unknown }>, m: T
   if (m.emissive) (u.emissive.value as Color).copy(m.emissive).multiplyScalar(m.emissiveIntensity ?? 1);
   if (m.specular) (u.specular.value as Color).copy(m.specular);
   if (m.shininess !== undefined) u.shininess.value = Math.max(m.shininess, 1e-4); // as three: no pow(0, 0)
-  for (const name of MAPS) {
-    const map = m[name] as Texture | null | undefined;
-    if (!map) continue;
-    u[name].value = map;
-    transform(map, u[`${name}Transform`]);
-  }
+  // each field read by its own name, not in a loop by a key: this runs before every draw
+  refreshMap(u, 'map', m.map as Texture | null);
+  refreshMap(u, 'alphaMap', m.alphaMap as Texture | null);
+  refreshMap(u, 'bumpMap', m.bumpMap as Texture | null);
+  refreshMap(u, 'normalMap', m.normalMap as Texture | null);
+  refreshMap(u, 'displacementMap', m.displacementMap as Texture | null);
+  refreshMap(u, 'emissiveMap', m.emissiveMap as Texture | null);
+  refreshMap(u, 'specularMap', m.specularMap as Texture | null);
+  refreshMap(u, 'lightMap', m.lightMap as Texture | null);
+  refreshMap(u, 'aoMap', m.aoMap as Texture | null);
   const back = m.side === BackSide;
   if (m.bumpMap) u.bumpScale.value = (m.bumpScale ?? 1) * (back ? -1 : 1);
   if (m.normalMap) (u.normalScale.value as Vector2).copy(m.normalScale!).multiplyScalar(back ? -1 : 1);
