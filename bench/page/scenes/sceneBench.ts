@@ -410,16 +410,17 @@ export function sceneBenchResize(a: { width: number; height: number }): void {
   must().renderer.setSize(a.width, a.height, false);
 }
 
-/**
- * The WebGL calls one frame of a variant makes (untimed): every method of the context counted
- * while renderer.render runs, then restored. Deterministic, unlike the clock: what the
- * JavaScript asks of the GPU process, call by call.
- */
+/** WebGL calls of one frame: how many in all, and by method. */
 export interface GlCalls {
   total: number;
   byName: Record<string, number>;
 }
 
+/**
+ * The WebGL calls one frame of a variant makes (untimed): every method of the context counted
+ * while renderer.render runs, then restored. Deterministic, unlike the clock: what the
+ * JavaScript asks of the GPU process, call by call.
+ */
 export function sceneBenchGlCalls(a: { variant: SceneVariant }): GlCalls {
   const s = must();
   assign(s, a.variant);
