@@ -27,7 +27,7 @@ function cases(list: [title: string, name: string, e: Expectation][]) {
   }
 }
 
-// Every case bounds the worst pixel. Measured: max ≤ 1/255 in all 48 cases, the hard-edged ones
+// Every case bounds the worst pixel. Measured: max ≤ 1/255 in all 49 cases, the hard-edged ones
 // too (clipping, shadows, alpha test and hash, wireframe): both materials run three's own
 // chunks for those features, so their edges fall on the same pixels.
 const PHONG_MAX = 2;
@@ -37,6 +37,7 @@ const changes = (fraction = 0.02, over = 8) => ({ over, fraction });
 describe('plain parameters', () => {
   cases([
     ['colour, emissive (× intensity), specular, shininess under ambient, hemisphere, directional, point and spot lights', 'plain', tight()],
+    ['an ArrayCamera of two sub-cameras seeing the scene from two sides (each its own view-space lights within one render)', 'arrayCamera', tight()],
     ['scene.environment (with environmentRotation) and no envMap: three 0.187 reflects it in MeshPhongMaterial (combine Mix, reflectivity 0.5)', 'sceneEnvironment', tight(changes(0.1))],
   ]);
 });

@@ -6,6 +6,7 @@ import {
   ACESFilmicToneMapping,
   AdditiveBlending,
   AmbientLight,
+  ArrayCamera,
   BackSide,
   BasicShadowMap,
   BoxGeometry,
@@ -41,6 +42,7 @@ import {
   TangentSpaceNormalMap,
   Vector2,
   Vector3,
+  Vector4,
   VSMShadowMap,
   WebGLRenderer,
   type Material,
@@ -199,6 +201,18 @@ const CASES: Record<string, Case> = {
     floor.position.y = -1;
     scene.add(s, floor);
     return { scene, camera: perspective([0.4, 1.0, 3.6], [0, -0.3, 0]) };
+  },
+  // An ArrayCamera (as WebXR's): three draws every object once per sub-camera within one render, so
+  // the view-space lights of each sub-camera must be its own (a pack per camera, not per frame).
+  arrayCamera: (m) => {
+    const { scene } = CASES.plain(m, true, { case: 'plain' });
+    const halves = [perspective([0.4, 1.0, 3.6], [0, -0.3, 0]), perspective([-3.2, 1.6, 1.2], [0, -0.3, 0])];
+    halves.forEach((c, i) => {
+      c.aspect = 0.5;
+      c.updateProjectionMatrix();
+      (c as typeof c & { viewport: Vector4 }).viewport = new Vector4((i * SIZE) / 2, 0, SIZE / 2, SIZE);
+    });
+    return { scene, camera: new ArrayCamera(halves) };
   },
   // scene.environment: three 0.187 gives it to MeshPhongMaterial when material.envMap is null, rotated by
   // scene.environmentRotation (environmentIntensity goes to the envMapIntensity uniform, which the Phong
