@@ -50,9 +50,7 @@ export function createLightUniforms() {
     slAmbientLight: new Uniform(new Color(0, 0, 0)),
     slHemisphereGradient: new Uniform(new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0)),
     slProbeQuadratic: new Uniform(Array.from({ length: 6 }, () => new Vector3())),
-    slShadowMatrix: new Uniform(shadowBlock.slShadowMatrix.value),
-    slShadowParams: new Uniform(shadowBlock.slShadowParams.value),
-    slShadowMapSize: new Uniform(shadowBlock.slShadowMapSize.value),
+    ...shadowBlock, // slShadowMatrix, slShadowParams, slShadowMapSize
   };
   return {
     ...block,

@@ -1,22 +1,26 @@
-import { Matrix4, RGFormat, Vector4, type Light, type LightShadow, type Texture, type WebGLRenderer } from 'three';
+import { Matrix4, RGFormat, Uniform, Vector4, type Light, type LightShadow, type Texture, type WebGLRenderer } from 'three';
 import { NO_SHADOW_SLOT, SHADOW_SLOTS_2D, SHADOW_SLOTS_POINT } from './shadowShaders';
 
-/** What shadowShaders.ts reads for each slot: the map, its matrix, and three's shadow settings. */
+/**
+ * What shadowShaders.ts reads for each slot: the map, its matrix, and three's shadow settings.
+ * The maps are each material's sampler uniforms; the rest are Uniforms of the block SlLights
+ * (lightPack.ts), in the block's order.
+ */
 export interface ShadowUniforms {
   slShadowMap: { value: (Texture | null)[] };
   slPointShadowMap: { value: (Texture | null)[] };
-  slShadowMatrix: { value: Matrix4[] };
-  slShadowParams: { value: Vector4[] };
-  slShadowMapSize: { value: Vector4[] };
+  slShadowMatrix: Uniform<Matrix4[]>;
+  slShadowParams: Uniform<Vector4[]>;
+  slShadowMapSize: Uniform<Vector4[]>;
 }
 
 export function createShadowUniforms(): ShadowUniforms {
   return {
     slShadowMap: { value: new Array<Texture | null>(SHADOW_SLOTS_2D).fill(null) },
     slPointShadowMap: { value: new Array<Texture | null>(SHADOW_SLOTS_POINT).fill(null) },
-    slShadowMatrix: { value: Array.from({ length: NO_SHADOW_SLOT }, () => new Matrix4()) },
-    slShadowParams: { value: Array.from({ length: NO_SHADOW_SLOT }, () => new Vector4()) },
-    slShadowMapSize: { value: Array.from({ length: NO_SHADOW_SLOT }, () => new Vector4(1, 1, 0, 1)) },
+    slShadowMatrix: new Uniform(Array.from({ length: NO_SHADOW_SLOT }, () => new Matrix4())),
+    slShadowParams: new Uniform(Array.from({ length: NO_SHADOW_SLOT }, () => new Vector4())),
+    slShadowMapSize: new Uniform(Array.from({ length: NO_SHADOW_SLOT }, () => new Vector4(1, 1, 0, 1))),
   };
 }
 
