@@ -20,6 +20,7 @@ import pulseSmooth from '../glsl/aa/pulseSmooth.glsl?raw';
 import supersampleOffset from '../glsl/aa/supersampleOffset.glsl?raw';
 import trapezoidCdf from '../glsl/aa/trapezoidCdf.glsl?raw';
 import blinnSpecular from '../glsl/lighting/blinnSpecular.glsl?raw';
+import clusterIndex from '../glsl/lighting/clusterIndex.glsl?raw';
 import diffuseBrdf from '../glsl/lighting/diffuseBrdf.glsl?raw';
 import distanceAttenuation from '../glsl/lighting/distanceAttenuation.glsl?raw';
 import eyeVectorView from '../glsl/lighting/eyeVectorView.glsl?raw';
@@ -77,9 +78,9 @@ export const AA_SOURCES: Readonly<Record<string, string>> = {
 
 /** The lighting functions (src/glsl/lighting). */
 export const LIGHTING_SOURCES: Readonly<Record<string, string>> = {
-  blinnSpecular, diffuseBrdf, distanceAttenuation, eyeVectorView, eyeVectorWorld, hemisphereAmbient, lambert,
-  lightSums, phongLight, phongLightSlot, phongPackedLight, phongSceneLights, phongSpecular, probeIrradiance,
-  specularBrdf, specularTerm, spotAttenuation,
+  blinnSpecular, clusterIndex, diffuseBrdf, distanceAttenuation, eyeVectorView, eyeVectorWorld, hemisphereAmbient,
+  lambert, lightSums, phongLight, phongLightSlot, phongPackedLight, phongSceneLights, phongSpecular,
+  probeIrradiance, specularBrdf, specularTerm, spotAttenuation,
 };
 
 /** The patterns in every mode (src/glsl/pattern). */

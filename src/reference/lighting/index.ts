@@ -10,3 +10,4 @@ export * from './hemisphereAmbient';
 export * from './eyeVector';
 export * from './phongModel';
 export * from './sceneLights';
+export * from './clusterIndex';
