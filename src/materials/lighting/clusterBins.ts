@@ -53,6 +53,7 @@ export function clusterSliceScaleBias(near: number, far: number, slices: number,
 let records = new Int32Array(0);
 let sliceNear = new Float64Array(0);
 let sliceFar = new Float64Array(0);
+let diff = new Int32Array(0);
 const matrix = new Float64Array(16);
 const rect = new Float64Array(4);
 
@@ -61,11 +62,14 @@ export function binLights(spheres: Float32Array, n: number, grid: ClusterGrid, v
   checkInputs(spheres, n, grid, view);
   const clusters = grid.tilesX * grid.tilesY * grid.slices;
   const lists = out && out.offsets.length === clusters && out.counts.length === clusters ? out : emptyLists(clusters, out);
-  lists.counts.fill(0);
   if (records.length < n * grid.slices * RECORD) records = new Int32Array(n * grid.slices * RECORD);
   prepareSlices(grid.slices, view);
   for (let i = 0; i < 16; i++) matrix[i] = view.projection[i];
-  const used = collectRecords(spheres, n, grid, view, lists.counts);
+  const table = grid.slices * (grid.tilesY + 1) * (grid.tilesX + 1);
+  if (diff.length < table) diff = new Int32Array(table);
+  diff.fill(0, 0, table);
+  const used = collectRecords(spheres, n, grid, view);
+  countClusters(grid, lists.counts);
   let total = 0;
   for (let c = 0; c < clusters; c++) {
     lists.offsets[c] = total;
@@ -99,8 +103,11 @@ function prepareSlices(slices: number, view: ClusterView): void {
   }
 }
 
-/** First pass: per light, the tile rectangle of each slice it reaches, counted into `counts`. Returns the records written. */
-function collectRecords(spheres: Float32Array, n: number, grid: ClusterGrid, view: ClusterView, counts: Uint32Array): number {
+/**
+ * First pass: per light, the tile rectangle of each slice it reaches, added to `diff` (a
+ * (tilesX + 1) × (tilesY + 1) difference table per slice, see countClusters). Returns the records written.
+ */
+function collectRecords(spheres: Float32Array, n: number, grid: ClusterGrid, view: ClusterView): number {
   const { tilesX, tilesY, slices } = grid;
   const [scale, bias] = clusterSliceScaleBias(view.near, view.far, slices, view.orthographic);
   const sliceOf = (z: number) => (view.orthographic ? z : Math.log(z)) * scale + bias;
@@ -135,10 +142,12 @@ function collectRecords(spheres: Float32Array, n: number, grid: ClusterGrid, vie
       records[k + 4] = ty0;
       records[k + 5] = ty1;
       used++;
-      for (let ty = ty0; ty <= ty1; ty++) {
-        const row = (s * tilesY + ty) * tilesX;
-        for (let tx = tx0; tx <= tx1; tx++) counts[row + tx]++;
-      }
+      // the rectangle's corners in the slice's difference table: counting costs O(1) a record, not a cluster
+      const corner = (s * (tilesY + 1) + ty0) * (tilesX + 1) + tx0, up = (ty1 - ty0 + 1) * (tilesX + 1), right = tx1 - tx0 + 1;
+      diff[corner]++;
+      diff[corner + right]--;
+      diff[corner + up]--;
+      diff[corner + up + right]++;
     }
   }
   return used;
@@ -176,6 +185,29 @@ function fullScreen(): void {
   rect[1] = 1;
   rect[2] = -1;
   rect[3] = 1;
+}
+
+/**
+ * Each cluster's count from the difference table: a record adds +1 at its rectangle's first
+ * corner, −1 past each far edge and +1 past both, so sums along x then along y give, at every
+ * tile, the number of rectangles covering it.
+ */
+function countClusters(grid: ClusterGrid, counts: Uint32Array): void {
+  const { tilesX, tilesY, slices } = grid;
+  const w = tilesX + 1;
+  for (let s = 0; s < slices; s++) {
+    const base = s * (tilesY + 1) * w;
+    for (let ty = 0; ty < tilesY; ty++) {
+      const row = base + ty * w;
+      let sum = 0;
+      for (let tx = 0; tx < tilesX; tx++) {
+        sum += diff[row + tx];
+        // the rows below were already summed along x: add the one just below
+        diff[row + tx] = sum + (ty > 0 ? diff[row - w + tx] : 0);
+        counts[(s * tilesY + ty) * tilesX + tx] = diff[row + tx];
+      }
+    }
+  }
 }
 
 /** Second pass: each record's light written into its clusters, after the prefix sum made `offsets`. */
