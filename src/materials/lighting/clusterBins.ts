@@ -57,7 +57,12 @@ let diff = new Int32Array(0);
 const matrix = new Float64Array(16);
 const rect = new Float64Array(4);
 
-/** Bins view-space spheres (x, y, z, radius) × n into the grid's clusters; reuses `out`'s buffers when big enough. */
+/**
+ * Bins view-space spheres (x, y, z, radius) × n into the grid's clusters; reuses `out`'s buffers when big enough.
+ * Tiles count from the bottom left (device coordinates −1, −1), as slClusterIndex does. A sphere
+ * nothing of which is seen (behind the near plane, beyond far, beside the frustum) is in no list.
+ * `indices` may be longer than `total`; `offsets` and `counts` are exactly one per cluster.
+ */
 export function binLights(spheres: Float32Array, n: number, grid: ClusterGrid, view: ClusterView, out?: ClusterLists): ClusterLists {
   checkInputs(spheres, n, grid, view);
   const clusters = grid.tilesX * grid.tilesY * grid.slices;
@@ -76,6 +81,7 @@ export function binLights(spheres: Float32Array, n: number, grid: ClusterGrid, v
     total += lists.counts[c];
     lists.counts[c] = 0; // counted again while filling, as each cluster's cursor
   }
+  // a quarter to spare, so that lights moving about do not reallocate every frame
   if (lists.indices.length < total) lists.indices = new Uint32Array(Math.ceil(total * 1.25));
   fill(used, grid, lists);
   lists.total = total;
