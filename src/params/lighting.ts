@@ -19,11 +19,17 @@ export const FIXED_LIGHT_SCHEMA = {
 } as const satisfies Schema;
 
 /**
- * Most directional + point + spot lights (any mix, fixed lights included) a lit material
- * takes at once; more are ignored with a warning. Ambient, hemisphere and LightProbe lights
- * have no limit: they fold into a few uniforms (see src/glsl/lighting/hemisphereAmbient.glsl).
+ * Lights a specialised program reads from its uniform block, unrolled, as three does (lightLoop
+ * 'auto'): up to this many directional + point + spot lights; more go through the light texture.
+ * There is no cap on lights: the texture holds 256 a row, up to the GPU's texture height.
  */
-export const MAX_LIGHTS = 64;
+export const INLINE_LIGHTS = 16;
+
+/**
+ * Lights of finite range (`distance` > 0) from which lightCulling 'auto' bins them into screen
+ * tiles × depth slices: below it a pixel loops over every light (measured: npm run bench -- lights).
+ */
+export const CLUSTER_THRESHOLD = 32;
 
 /**
  * Shadow-casting lights a lit material receives shadows from without a new program: this
@@ -103,12 +109,30 @@ export const LIGHTING_SCHEMA = {
   },
   lightLoop: {
     type: 'enum',
-    values: ['uniform', 'unrolled'],
-    default: 'uniform',
+    values: ['auto', 'uniform', 'unrolled'],
+    default: 'auto',
     program: true,
     group: 'Model',
     label: 'light loop',
-    doc: "'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).",
+    doc: "'auto': a program made for what the scene holds (which light kinds, up to 16 lights unrolled, the shadows in use, clusters), compiled in the background while the general program draws the same picture, so no frame waits for a compile; 'uniform': the general program only, one program for every light set; 'unrolled': the count compiled in, as three does — one program per light count, compiled when it is first drawn.",
+  },
+  lightCulling: {
+    type: 'enum',
+    values: ['auto', 'clustered', 'off'],
+    default: 'auto',
+    program: true,
+    group: 'Model',
+    label: 'light culling',
+    doc: "'clustered': lights of finite range (distance > 0) are binned on the CPU into screen tiles × depth slices, so a pixel pays only for the lights that reach it; 'off': every pixel loops over every light; 'auto': clustered from 32 lights of finite range (lightLoop 'auto' only).",
+  },
+  debugView: {
+    type: 'enum',
+    values: ['none', 'lightCount'],
+    default: 'none',
+    program: true,
+    group: 'Model',
+    label: 'debug view',
+    doc: "'lightCount': paints each pixel by how many lights it evaluated (black 0, blue few, through green and yellow, to red at 32 or more; white past 64), to find out why a frame is slow.",
   },
   fixedLights: {
     type: 'list',

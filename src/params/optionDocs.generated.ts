@@ -127,11 +127,23 @@ export interface LightingSchemaDocs {
    */
   readonly twoSided: (typeof LIGHTING_SCHEMA)['twoSided'];
   /**
-   * 'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).
+   * 'auto': a program made for what the scene holds (which light kinds, up to 16 lights unrolled, the shadows in use, clusters), compiled in the background while the general program draws the same picture, so no frame waits for a compile; 'uniform': the general program only, one program for every light set; 'unrolled': the count compiled in, as three does — one program per light count, compiled when it is first drawn.
    *
-   * @defaultValue `'uniform'`
+   * @defaultValue `'auto'`
    */
   readonly lightLoop: (typeof LIGHTING_SCHEMA)['lightLoop'];
+  /**
+   * 'clustered': lights of finite range (distance > 0) are binned on the CPU into screen tiles × depth slices, so a pixel pays only for the lights that reach it; 'off': every pixel loops over every light; 'auto': clustered from 32 lights of finite range (lightLoop 'auto' only).
+   *
+   * @defaultValue `'auto'`
+   */
+  readonly lightCulling: (typeof LIGHTING_SCHEMA)['lightCulling'];
+  /**
+   * 'lightCount': paints each pixel by how many lights it evaluated (black 0, blue few, through green and yellow, to red at 32 or more; white past 64), to find out why a frame is slow.
+   *
+   * @defaultValue `'none'`
+   */
+  readonly debugView: (typeof LIGHTING_SCHEMA)['debugView'];
   /**
    * Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.
    *
@@ -205,11 +217,23 @@ export interface PhongModelSchemaDocs {
    */
   readonly twoSided: (typeof PHONG_MODEL_SCHEMA)['twoSided'];
   /**
-   * 'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).
+   * 'auto': a program made for what the scene holds (which light kinds, up to 16 lights unrolled, the shadows in use, clusters), compiled in the background while the general program draws the same picture, so no frame waits for a compile; 'uniform': the general program only, one program for every light set; 'unrolled': the count compiled in, as three does — one program per light count, compiled when it is first drawn.
    *
-   * @defaultValue `'uniform'`
+   * @defaultValue `'auto'`
    */
   readonly lightLoop: (typeof PHONG_MODEL_SCHEMA)['lightLoop'];
+  /**
+   * 'clustered': lights of finite range (distance > 0) are binned on the CPU into screen tiles × depth slices, so a pixel pays only for the lights that reach it; 'off': every pixel loops over every light; 'auto': clustered from 32 lights of finite range (lightLoop 'auto' only).
+   *
+   * @defaultValue `'auto'`
+   */
+  readonly lightCulling: (typeof PHONG_MODEL_SCHEMA)['lightCulling'];
+  /**
+   * 'lightCount': paints each pixel by how many lights it evaluated (black 0, blue few, through green and yellow, to red at 32 or more; white past 64), to find out why a frame is slow.
+   *
+   * @defaultValue `'none'`
+   */
+  readonly debugView: (typeof PHONG_MODEL_SCHEMA)['debugView'];
   /**
    * Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.
    *
@@ -409,11 +433,23 @@ export interface PatternSchemaDocs {
    */
   readonly twoSided: (typeof PATTERN_SCHEMA)['twoSided'];
   /**
-   * 'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).
+   * 'auto': a program made for what the scene holds (which light kinds, up to 16 lights unrolled, the shadows in use, clusters), compiled in the background while the general program draws the same picture, so no frame waits for a compile; 'uniform': the general program only, one program for every light set; 'unrolled': the count compiled in, as three does — one program per light count, compiled when it is first drawn.
    *
-   * @defaultValue `'uniform'`
+   * @defaultValue `'auto'`
    */
   readonly lightLoop: (typeof PATTERN_SCHEMA)['lightLoop'];
+  /**
+   * 'clustered': lights of finite range (distance > 0) are binned on the CPU into screen tiles × depth slices, so a pixel pays only for the lights that reach it; 'off': every pixel loops over every light; 'auto': clustered from 32 lights of finite range (lightLoop 'auto' only).
+   *
+   * @defaultValue `'auto'`
+   */
+  readonly lightCulling: (typeof PATTERN_SCHEMA)['lightCulling'];
+  /**
+   * 'lightCount': paints each pixel by how many lights it evaluated (black 0, blue few, through green and yellow, to red at 32 or more; white past 64), to find out why a frame is slow.
+   *
+   * @defaultValue `'none'`
+   */
+  readonly debugView: (typeof PATTERN_SCHEMA)['debugView'];
   /**
    * Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.
    *
@@ -613,11 +649,23 @@ export interface TextureSchemaDocs {
    */
   readonly twoSided: (typeof TEXTURE_SCHEMA)['twoSided'];
   /**
-   * 'uniform': the light count is a uniform, so lights come and go without a new program; 'unrolled': the count is compiled in, as three does — one program per light count, for comparison (on SwiftShader it costs what the loop costs: npm run bench -- lighting).
+   * 'auto': a program made for what the scene holds (which light kinds, up to 16 lights unrolled, the shadows in use, clusters), compiled in the background while the general program draws the same picture, so no frame waits for a compile; 'uniform': the general program only, one program for every light set; 'unrolled': the count compiled in, as three does — one program per light count, compiled when it is first drawn.
    *
-   * @defaultValue `'uniform'`
+   * @defaultValue `'auto'`
    */
   readonly lightLoop: (typeof TEXTURE_SCHEMA)['lightLoop'];
+  /**
+   * 'clustered': lights of finite range (distance > 0) are binned on the CPU into screen tiles × depth slices, so a pixel pays only for the lights that reach it; 'off': every pixel loops over every light; 'auto': clustered from 32 lights of finite range (lightLoop 'auto' only).
+   *
+   * @defaultValue `'auto'`
+   */
+  readonly lightCulling: (typeof TEXTURE_SCHEMA)['lightCulling'];
+  /**
+   * 'lightCount': paints each pixel by how many lights it evaluated (black 0, blue few, through green and yellow, to red at 32 or more; white past 64), to find out why a frame is slow.
+   *
+   * @defaultValue `'none'`
+   */
+  readonly debugView: (typeof TEXTURE_SCHEMA)['debugView'];
   /**
    * Lights that belong to the material, in 'view' or 'world' coordinates, added to the scene's lights.
    *

@@ -3,13 +3,15 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { DirectionalLight, PerspectiveCamera, PointLight, SpotLight, type Light } from 'three';
-import { afterEach, describe, expect, it, vi } from 'vitest';
+import { describe, expect, it } from 'vitest';
+import type { WebGLRenderer } from 'three';
 import { createLightUniforms, lightSet, updateLightUniforms } from '../../src/materials/lighting/lightPack';
 import { shadowPars } from '../../src/materials/lighting/shadowShaders';
-import { MAX_LIGHTS } from '../../src/params/lighting';
 
-// The layout, as this test states it: one row of four RGBA float texels a light, in the
-// order directional, point, spot (whatever the scene's order).
+// The layout, as this test states it: four RGBA float texels a light, 256 lights a row of the
+// texture (light i at row i / 256, texels (i % 256)·4 …), in the order directional, then point
+// and spot lights of unlimited range, then point and spot lights of finite range (whatever the
+// scene's order).
 const LAYOUT = {
   /** xyz: position (point, spot) or unit direction towards the light (directional); w: decay, or −1 for directional. */
   position: 0,
@@ -21,6 +23,9 @@ const LAYOUT = {
   shadow: 3,
 } as const;
 const TEXELS_PER_LIGHT = 4;
+const LIGHTS_A_ROW = 256;
+/** Just what updateLightUniforms asks of a renderer: how tall a texture may be. */
+const fakeRenderer = (maxTextureSize = 8192) => ({ capabilities: { maxTextureSize } }) as unknown as WebGLRenderer;
 
 const glsl = (path: string) => readFileSync(fileURLToPath(new URL(`../../src/glsl/${path}`, import.meta.url)), 'utf8');
 const NO_SHADOW = Number(/#define SL_NO_SHADOW (\d+)/.exec(shadowPars('fragment'))![1]);
@@ -49,9 +54,10 @@ function callArguments(src: string, fn: string): string[] {
 const parameters = (src: string, fn: string): string[] =>
   new RegExp(`void ${fn}\\(([^)]*)\\)`).exec(src)![1].split(',').map((p) => p.trim().split(/\s+/).pop()!);
 
-/** The column a texelFetch(slLightData, ivec2(c, i), 0) expression reads, or null. */
+/** The texel after the light's first a texelFetch(slLightData, at [+ ivec2(c, 0)], 0) expression reads, or null. */
 const column = (expr: string): number | null => {
-  const m = /^texelFetch\(slLightData, ivec2\((\d+), i\), 0\)$/.exec(expr);
+  if (/^texelFetch\(slLightData, at, 0\)$/.test(expr)) return 0;
+  const m = /^texelFetch\(slLightData, at \+ ivec2\((\d+), 0\), 0\)$/.exec(expr);
   return m ? Number(m[1]) : null;
 };
 
@@ -68,6 +74,8 @@ describe('the light texel layout', () => {
     expect(column(new RegExp(`vec4 ${shadowVar} = ([^;]+);`).exec(slot)![1])).toBe(LAYOUT.shadow);
     // and nothing else is fetched from the light texture
     expect(slot.match(/texelFetch\(slLightData/g)).toHaveLength(TEXELS_PER_LIGHT);
+    // light i's first texel: column (i % 256) · 4 of row i / 256
+    expect(slot).toContain(`ivec2 at = ivec2((i & ${LIGHTS_A_ROW - 1}) * ${TEXELS_PER_LIGHT}, i >> ${Math.log2(LIGHTS_A_ROW)});`);
   });
 
   it('the uploaded texture holds, per light type, each field in its column (read from three’s light objects)', () => {
@@ -82,10 +90,10 @@ describe('the light texel layout', () => {
     for (const l of [spot, spot.target, point, directional, directional.target]) l.updateMatrixWorld(true);
 
     const u = createLightUniforms();
-    const n = updateLightUniforms(u, lightSet(lights, [], new PerspectiveCamera(), 'world'));
+    const n = updateLightUniforms(u, lightSet(lights, [], new PerspectiveCamera(), 'world'), fakeRenderer()).lights.length;
     expect(n).toBe(3);
     const texture = u.slLightData.value;
-    expect([texture.image.width, texture.image.height]).toEqual([TEXELS_PER_LIGHT, MAX_LIGHTS]);
+    expect([texture.image.width, texture.image.height]).toEqual([TEXELS_PER_LIGHT * LIGHTS_A_ROW, 1]);
     const data = texture.image.data as Float32Array;
     const texel = (row: number, field: keyof typeof LAYOUT) => Array.from(data.subarray((row * TEXELS_PER_LIGHT + LAYOUT[field]) * 4, (row * TEXELS_PER_LIGHT + LAYOUT[field]) * 4 + 4));
     const rgbTimes = (l: Light) => [l.color.r * l.intensity, l.color.g * l.intensity, l.color.b * l.intensity];
@@ -114,29 +122,43 @@ describe('the light texel layout', () => {
   });
 });
 
-describe('more lights than MAX_LIGHTS', () => {
-  afterEach(() => vi.restoreAllMocks());
+describe('any number of lights', () => {
+  const pointsAt = (n: number, distance = 0) =>
+    Array.from({ length: n }, (_, i) => {
+      const p = new PointLight(0xffffff, 1, distance);
+      p.position.set(i, 0, 0);
+      p.updateMatrixWorld(true);
+      return p;
+    });
 
-  it('drops spot lights first, then point lights, and one warning names those dropped', () => {
-    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
-    const spots = ['rim', 'fill'].map((name) => Object.assign(new SpotLight(0xff0000, 1), { name }));
-    const points = Array.from({ length: MAX_LIGHTS }, (_, i) => Object.assign(new PointLight(0xffffff, 1), { name: i === MAX_LIGHTS - 1 ? 'last point' : '' }));
-    points.forEach((p, i) => p.position.set(i, 0, 0));
-    const directional = new DirectionalLight(0x00ff00, 1);
-    const lights: Light[] = [...spots, ...points, directional];
-    for (const l of lights) l.updateMatrixWorld(true);
+  it('1000 lights: every one in the texture, light i in row i / 256 at texel (i % 256)·4, the texture grown to hold them', () => {
     const u = createLightUniforms();
-    const n = updateLightUniforms(u, lightSet(lights, [], new PerspectiveCamera(), 'world'));
-    expect(n).toBe(MAX_LIGHTS);
-    const data = u.slLightData.value.image.data as Float32Array;
-    const row = (r: number) => Array.from(data.subarray(r * TEXELS_PER_LIGHT * 4, r * TEXELS_PER_LIGHT * 4 + 4));
-    // the directional light is kept (row 0, w −1), then the first MAX_LIGHTS − 1 point lights in scene order
-    expect(row(0)[3]).toBe(-1);
-    for (let r = 1; r < MAX_LIGHTS; r++) expect(row(r).slice(0, 3)).toEqual([r - 1, 0, 0]);
-    expect(warn).toHaveBeenCalledTimes(1);
-    expect(String(warn.mock.calls[0][0])).toMatch(new RegExp(`${MAX_LIGHTS + 3} directional/point/spot lights.*at most ${MAX_LIGHTS}.*ignored: 1 PointLight \\("last point"\\), 2 SpotLight \\("rim", "fill"\\)`));
-    // once, not every frame
-    updateLightUniforms(u, lightSet(lights, [], new PerspectiveCamera(), 'world'));
-    expect(warn).toHaveBeenCalledTimes(1);
+    const lights = pointsAt(1000);
+    expect(updateLightUniforms(u, lightSet(lights, [], new PerspectiveCamera(), 'world'), fakeRenderer()).lights).toHaveLength(1000);
+    const texture = u.slLightData.value;
+    expect(texture.image.width).toBe(TEXELS_PER_LIGHT * LIGHTS_A_ROW);
+    expect(texture.image.height).toBeGreaterThanOrEqual(Math.ceil(1000 / LIGHTS_A_ROW));
+    const data = texture.image.data as Float32Array;
+    for (const i of [0, 255, 256, 999]) {
+      const at = ((i >> 8) * texture.image.width + (i & 255) * TEXELS_PER_LIGHT) * 4;
+      expect(Array.from(data.subarray(at, at + 3)), `light ${i}`).toEqual([i, 0, 0]);
+    }
+    expect(u.slLightCount.value).toBe(1000);
+  });
+
+  it('lights of unlimited range and directional lights first (every pixel reads them), then those of finite range (which clusters cull)', () => {
+    const finite = pointsAt(3, 5);
+    const unlimited = pointsAt(2);
+    const directional = new DirectionalLight(0xffffff, 1);
+    const spot = new SpotLight(0xffffff, 1, 4);
+    for (const l of [directional, spot]) l.updateMatrixWorld(true);
+    const packed = updateLightUniforms(createLightUniforms(), lightSet([...finite, spot, ...unlimited, directional], [], new PerspectiveCamera(), 'world'), fakeRenderer());
+    expect(packed.global).toBe(3);
+    expect(packed.lights.map((l) => `${l.kind} ${l.range}`)).toEqual(['DirectionalLight 0', 'PointLight 0', 'PointLight 0', 'PointLight 5', 'PointLight 5', 'PointLight 5', 'SpotLight 4']);
+  });
+
+  it('a count the GPU cannot hold is refused with an error that says the limit and what to do', () => {
+    const u = createLightUniforms();
+    expect(() => updateLightUniforms(u, lightSet(pointsAt(600), [], new PerspectiveCamera(), 'world'), fakeRenderer(2))).toThrow(/600 directional\/point\/spot lights.*at most 512.*MAX_TEXTURE_SIZE 2.*Merge distant lights/);
   });
 });

@@ -7,8 +7,13 @@
 // world with SL_WORLD_SPACE). With SL_UNROLLED_LIGHTS the loop is the material's
 // slPhongUnrolledLights instead (lightLoop: 'unrolled'): the light count written into its source,
 // which three unrolls, as three does it, a program per count (a count cannot live in a library file).
+// A program specialised to the scene (SL_SPECIALISED, lightLoop 'auto') leaves out the hemisphere
+// gradient and the probe term unless SL_HEMISPHERE / SL_PROBE say the scene has them, and loops
+// the material's way: SL_INLINE_LIGHTS lights unrolled from the uniform block
+// (slPhongInlineLights), or the pixel's cluster (SL_CLUSTERED, slPhongClusteredLights).
 // Reads the uniforms (declared by the material, litShaders.ts) slAmbientLight, slHemisphereGradient,
-// slLightCount, and those of slProbeIrradiance and slPhongLightSlot.
+// slLightCount, and those of slProbeIrradiance and slPhongLightSlot; with SL_DEBUG_LIGHT_COUNT
+// it sets the material's slLightsEvaluated.
 // Twin: phongSceneLights in src/reference/lighting/sceneLights.ts
 #ifndef SL_FNC_PHONGSCENELIGHTS
 #define SL_FNC_PHONGSCENELIGHTS
@@ -17,9 +22,20 @@
 #include <sl_probeIrradiance>
 #include <sl_phongLightSlot>
 SlLightSums slPhongSceneLights(vec3 p, vec3 n, vec3 e, vec3 specularColor, float shininess) {
-  vec3 ambient = slHemisphereAmbient(n, slAmbientLight, slHemisphereGradient) + slProbeIrradiance(n);
+#if !defined( SL_SPECIALISED ) || defined( SL_HEMISPHERE )
+  vec3 ambient = slHemisphereAmbient(n, slAmbientLight, slHemisphereGradient);
+#else
+  vec3 ambient = slAmbientLight;
+#endif
+#if !defined( SL_SPECIALISED ) || defined( SL_PROBE )
+  ambient += slProbeIrradiance(n);
+#endif
   SlLightSums sums = SlLightSums(ambient, vec3(0.0), vec3(0.0));
-#ifdef SL_UNROLLED_LIGHTS
+#if defined( SL_CLUSTERED )
+  slPhongClusteredLights(sums, p, n, e, specularColor, shininess);
+#elif defined( SL_INLINE_LIGHTS )
+  slPhongInlineLights(sums, p, n, e, specularColor, shininess);
+#elif defined( SL_UNROLLED_LIGHTS )
   slPhongUnrolledLights(sums, p, n, e, specularColor, shininess);
 #else
   // do … while, not for: SwiftShader runs a loop body once more than the loop iterates when
@@ -30,6 +46,9 @@ SlLightSums slPhongSceneLights(vec3 p, vec3 n, vec3 e, vec3 specularColor, float
   do {
     slPhongLightSlot(sums, i, p, n, e, specularColor, shininess);
   } while (++i < slLightCount);
+#ifdef SL_DEBUG_LIGHT_COUNT
+  slLightsEvaluated = float(slLightCount);
+#endif
 #endif
   return sums;
 }

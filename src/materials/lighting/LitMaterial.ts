@@ -3,7 +3,10 @@ import type { ParamValue, Schema } from '../../params/schema';
 import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
 import { registerShadingLabChunks } from '../glslChunks';
-import { lightPackFor, MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
+import { compilesInParallel, compileVariant, isReady, SETTLE_MS, type VariantEntry } from './backgroundCompile';
+import { generalVariant, specialisedVariant, type LightVariant, type LoopOptions } from './lightFeatures';
+import { MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
+import { lightPackFor } from './packPool';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
 
@@ -14,6 +17,7 @@ const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   twoSided: (v) => ['SL_TWO_SIDED', v === true],
   lightLoop: (v) => ['SL_UNROLLED_LIGHTS', v === 'unrolled'],
   brdf: (v) => ['SL_BRDF_THREE', v === 'three'],
+  debugView: (v) => ['SL_DEBUG_LIGHT_COUNT', v === 'lightCount'],
   ambient: (v) => ['SL_OWN_AMBIENT', v !== null],
 };
 const UNROLLED_COUNT = 'SL_UNROLLED_LIGHT_COUNT';
@@ -33,10 +37,17 @@ const SHADOW_DEFINES = ['SL_SHADOWMAP_BASIC', 'SL_SHADOWMAP_VSM', 'SL_SHADOWMAP_
 export abstract class LitMaterial<Options extends object = object> extends SchemaMaterial<Options> {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
-  /** Packs of the material's own fixed lights, one per camera (see lightPackFor). */
-  declare private ownPacks: Map<Camera, LightPack>;
   /** What the last draw bound (see onBeforeRender): the pack, and the renderer's shadow state as one number. */
   declare private bound: { pack: LightPack | null; shadowState: number };
+  /**
+   * The light-set programs (lightLoop 'auto'): the one drawn with now, those compiled or being
+   * compiled in the background (by variant key; cleared when a material option changes the
+   * program), and the objects drawn with this material in the current frame.
+   */
+  declare private variants: { drawn: LightVariant | null; entries: Map<string, VariantEntry>; known: Map<string, LightVariant>; frame: number; objects: Object3D[]; wanted: { key: string; since: number } };
+  declare disposed: boolean;
+  /** Set by the background compiler around its warm-up draw (backgroundCompile.ts). */
+  declare warming: boolean;
   declare readonly isLitMaterial: true;
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
@@ -67,8 +78,10 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.defines = {};
     this.lights = false; // our lights: three's would tie the program to the light count
     this.clipping = true;
-    Object.defineProperty(this, 'ownPacks', { value: new Map(), writable: true, configurable: true });
     Object.defineProperty(this, 'bound', { value: { pack: null, shadowState: -1 }, writable: true, configurable: true });
+    Object.defineProperty(this, 'variants', { value: { drawn: null, entries: new Map(), known: new Map(), frame: -1, objects: [], wanted: { key: '', since: 0 } }, writable: true, configurable: true });
+    Object.defineProperty(this, 'disposed', { value: false, writable: true, configurable: true });
+    Object.defineProperty(this, 'warming', { value: false, writable: true, configurable: true });
     this.setDefine('SL_LIT', this.isLit());
     this.templates = { vertex: litVertexShader(chunks), fragment: litFragmentShader(chunks), count: -1 };
     this.writeLightCount(0);
@@ -81,6 +94,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.vertexShader = this.templates.vertex.replaceAll(UNROLLED_COUNT, String(n));
     this.fragmentShader = this.templates.fragment.replaceAll(UNROLLED_COUNT, String(n));
     this.needsUpdate = true;
+    this.variants?.entries.clear();
   }
 
   /** Sets or clears a define; a change needs another program (needsUpdate), no change costs nothing. */
@@ -89,6 +103,8 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     if (on) this.defines[name] = '';
     else delete this.defines[name];
     this.needsUpdate = true;
+    // the variants compiled so far were for the old program
+    this.variants?.entries.clear();
   }
 
   protected applyParam(name: string, value: ParamValue): void {
@@ -111,22 +127,13 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   }
 
   override dispose(): void {
-    this.disposeOwnPacks();
+    this.disposed = true;
     super.dispose();
   }
 
-  private disposeOwnPacks(): void {
-    this.ownPacks?.forEach((p) => p.dispose());
-    this.ownPacks?.clear();
-  }
-
-  override copy(source: LitMaterial): this {
-    this.disposeOwnPacks();
-    return super.copy(source);
-  }
-
-  override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera): void {
+  override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera, _geometry?: unknown, object?: Object3D): void {
     refreshThreeUniforms(this.uniforms, this as unknown as ThreeFields);
+    if (this.warming) return; // the warm-up draw keeps the variant and the pack on
     this.followRenderer(renderer);
     if (!this.isLit()) {
       // an unlit program has no block SlLights to bind
@@ -135,7 +142,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
       return;
     }
     const fixed = this.params.fixedLights as unknown as FixedLight[];
-    const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, this.ownPacks);
+    const pack = lightPackFor(scene, camera, renderer, this.params.space as 'view' | 'world', fixed, this);
     // The pack's own uniform objects, shared, so that a draw with the same pack as the last one costs nothing here.
     if (pack !== this.bound.pack) {
       this.bound.pack = pack;
@@ -143,6 +150,60 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
       this.uniformsGroups = [pack.uniforms.block];
     }
     if (this.params.lightLoop === 'unrolled') this.writeLightCount(pack.count);
+    const variant = this.chooseVariant(pack, renderer, scene, camera, object ?? scene);
+    if (variant.clustered) pack.clusters.ensure(pack.uniforms, renderer);
+  }
+
+  /**
+   * The program to draw with for this pack's lights: the one made for them when it is
+   * compiled (lightLoop 'auto'), else the general one, which draws every light set, while the
+   * specialised one compiles in the background; so no frame waits for a compile.
+   */
+  private chooseVariant(pack: LightPack, renderer: WebGLRenderer, scene: Object3D, camera: Camera, object: Object3D): LightVariant {
+    const o = this.params as unknown as LoopOptions;
+    const general = generalVariant(o);
+    const wanted = specialisedVariant(pack.features, o);
+    const v = this.variants;
+    const now = performance.now();
+    if (v.wanted.key !== wanted.key) v.wanted = { key: wanted.key, since: now };
+    const frame = renderer.info.render.frame;
+    if (v.frame !== frame) {
+      v.frame = frame;
+      v.objects = [];
+    }
+    if (!v.objects.includes(object) && v.objects.length < 8) v.objects.push(object);
+    v.known.set(wanted.key, wanted);
+    v.known.set(general.key, general);
+    let draw = wanted;
+    if (wanted.key !== general.key) {
+      let entry = v.entries.get(wanted.key);
+      const settled = compilesInParallel(renderer) || now - v.wanted.since >= SETTLE_MS;
+      if (!entry && settled) v.entries.set(wanted.key, (entry = compileVariant({ host: this, key: wanted.key, renderer, scene, camera, objects: [...v.objects], target: renderer.getRenderTarget() })));
+      if (!entry || !isReady(entry)) draw = general;
+    }
+    if (draw.key !== v.drawn?.key) this.swapVariant(draw.key);
+    return draw;
+  }
+
+  /**
+   * Which light-set program the last draw used: 'general' (every light set; also while a
+   * specialised one compiles), or the specialised program's defines (lightLoop 'auto').
+   */
+  get lightProgram(): string {
+    return this.variants.drawn?.key ?? 'general';
+  }
+
+  /** Puts the defines of a known variant on (taking the last one's off); returns the key that was on. */
+  swapVariant(key: string): string {
+    const v = this.variants;
+    const before = v.drawn?.key ?? '';
+    const next = v.known.get(key);
+    if (!next || key === before) return before;
+    for (const name of Object.keys(v.drawn?.defines ?? {})) delete this.defines[name];
+    Object.assign(this.defines, next.defines);
+    v.drawn = next;
+    this.needsUpdate = true;
+    return before;
   }
 
   // Renderer features that change our program, once each, as they change three's: shadows on or off, and their filter.

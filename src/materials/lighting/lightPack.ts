@@ -1,13 +1,11 @@
 import {
   Color,
-  DataTexture,
-  FloatType,
   Matrix3,
   Matrix4,
-  RGBAFormat,
   Uniform,
   UniformsGroup,
   Vector3,
+  Vector4,
   type AmbientLight,
   type Camera,
   type DirectionalLight,
@@ -18,11 +16,14 @@ import {
   type SpotLight,
   type WebGLRenderer,
 } from 'three';
-import { MAX_LIGHTS } from '../../params/lighting';
+import { INLINE_LIGHTS } from '../../params/lighting';
 import { PACKED_LIGHT_FLOATS } from '../../reference/lighting/sceneLights';
 import type { Vec3 } from '../../reference/vec3';
-import { describeDropped, packLights, writeLightTexels, type LightSet } from './packLights';
-import { NO_SHADOW_SLOT } from './shadowShaders';
+import { ClusterData, createClusterUniforms } from './clusterData';
+import { NO_FEATURES, type LightFeatures } from './lightFeatures';
+import { createLightTexture, lightTextureFor } from './lightTexture';
+import { packLights, writeLightTexels, type LightSet, type SourcedLight } from './packLights';
+import { NO_SHADOW_SLOT, SHADOW_SLOTS_2D } from './shadowShaders';
 import { assignShadowSlots, createShadowUniforms } from './shadowSlots';
 import { applyFoldedProbes, foldProbes, probeCoefficients } from './probeFold';
 
@@ -40,24 +41,27 @@ export interface FixedLight {
   decay: number;
 }
 
-/** The uniforms the lit shaders read for lights (sceneLights.glsl, lightProbe.glsl, shadowShaders.ts). */
+/** The uniforms the lit shaders read for lights (sceneLights.glsl, lightProbe.glsl, shadowShaders.ts, clusters). */
 export function createLightUniforms() {
-  // RGBA float texels read with texelFetch only: no filtering, no mip-maps, no colour space.
-  const lightData = new DataTexture(new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS), PACKED_LIGHT_FLOATS / 4, MAX_LIGHTS, RGBAFormat, FloatType);
-  lightData.needsUpdate = true;
   const { slShadowMap, slPointShadowMap, ...shadowBlock } = createShadowUniforms();
+  const { slClusterTable, slClusterIndices, ...clusterBlock } = createClusterUniforms();
   const block = {
     slAmbientLight: new Uniform(new Color(0, 0, 0)),
     slHemisphereGradient: new Uniform(new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0)),
     slProbeQuadratic: new Uniform(Array.from({ length: 6 }, () => new Vector3())),
     ...shadowBlock, // slShadowMatrix, slShadowParams, slShadowMapSize
+    // the first INLINE_LIGHTS lights' texels again, for the programs that unroll them (lightLoop 'auto')
+    slLightRows: new Uniform(Array.from({ length: INLINE_LIGHTS * 4 }, () => new Vector4())),
+    ...clusterBlock, // slClusterGrid, slClusterParams
   };
   return {
     ...block,
-    slLightData: { value: lightData },
+    slLightData: { value: createLightTexture() },
     slLightCount: { value: 0 },
     slShadowMap,
     slPointShadowMap,
+    slClusterTable,
+    slClusterIndices,
     /** The uniform block SlLights (litShaders.ts declares it in this order). */
     block: lightBlock(block),
   };
@@ -65,7 +69,7 @@ export function createLightUniforms() {
 export type LightUniforms = ReturnType<typeof createLightUniforms>;
 
 /** The uniforms of LightUniforms that each material holds itself (samplers cannot live in a uniform block). */
-export const MATERIAL_LIGHT_UNIFORMS = ['slLightData', 'slLightCount', 'slShadowMap', 'slPointShadowMap'] as const;
+export const MATERIAL_LIGHT_UNIFORMS = ['slLightData', 'slLightCount', 'slShadowMap', 'slPointShadowMap', 'slClusterTable', 'slClusterIndices'] as const;
 
 /**
  * The lights' vectors and matrices as one uniform block, shared by every material that reads
@@ -84,7 +88,7 @@ const warnedTypes = new Set<string>();
 
 // The lights three itself would use for this camera: visible all the way up and on a
 // layer the camera sees (as WebGLRenderer.projectObject).
-function gatherLights(scene: Object3D, camera: Camera): Light[] {
+export function gatherLights(scene: Object3D, camera: Camera): Light[] {
   const lights: Light[] = [];
   const visit = (o: Object3D): void => {
     if (!o.visible) return;
@@ -112,6 +116,7 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
   const toSpace = space === 'view' ? camera.matrixWorldInverse : IDENTITY;
   const set: LightSet = { ambient: [0, 0, 0], hemisphere: [], directional: [], point: [], spot: [] };
   const position = (o: Object3D) => tuple(_a.setFromMatrixPosition(o.matrixWorld).applyMatrix4(toSpace));
+  const view = (o: Object3D) => tuple(_a.setFromMatrixPosition(o.matrixWorld).applyMatrix4(camera.matrixWorldInverse));
   // direction from `to` towards `from`, as three computes light directions
   const direction = (from: Object3D, to: Object3D) => tuple(_a.setFromMatrixPosition(from.matrixWorld).sub(_b.setFromMatrixPosition(to.matrixWorld)).transformDirection(toSpace));
   for (const light of lights) {
@@ -126,10 +131,10 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
       set.directional.push({ direction: direction(light, (light as DirectionalLight).target), color, shadowSlot, name: light.name });
     } else if ((light as SpotLight).isSpotLight) {
       const s = light as SpotLight;
-      set.spot.push({ position: position(s), direction: direction(s, s.target), color, distance: s.distance, decay: s.decay, coneCos: Math.cos(s.angle), penumbraCos: Math.cos(s.angle * (1 - s.penumbra)), shadowSlot, name: s.name });
+      set.spot.push({ position: position(s), direction: direction(s, s.target), color, distance: s.distance, decay: s.decay, coneCos: Math.cos(s.angle), penumbraCos: Math.cos(s.angle * (1 - s.penumbra)), shadowSlot, name: s.name, view: view(s) });
     } else if ((light as PointLight).isPointLight) {
       const p = light as PointLight;
-      set.point.push({ position: position(p), color, distance: p.distance, decay: p.decay, shadowSlot, name: p.name });
+      set.point.push({ position: position(p), color, distance: p.distance, decay: p.decay, shadowSlot, name: p.name, view: view(p) });
     }
   }
   for (const f of fixed) {
@@ -137,100 +142,71 @@ export function lightSet(lights: readonly Light[], fixed: readonly FixedLight[],
     const frameToSpace = f.frame === space ? IDENTITY : f.frame === 'view' ? _m.copy(camera.matrixWorld) : _m.copy(camera.matrixWorldInverse);
     const color = rgb(f.color, f.intensity);
     if (f.type === 'directional') set.directional.push({ direction: tuple(_a.copy(f.direction).transformDirection(frameToSpace)), color });
-    else set.point.push({ position: tuple(_a.copy(f.position).applyMatrix4(frameToSpace)), color, distance: f.distance, decay: f.decay });
+    else {
+      const inView = f.frame === 'view' ? tuple(f.position) : tuple(_a.copy(f.position).applyMatrix4(camera.matrixWorldInverse));
+      set.point.push({ position: tuple(_a.copy(f.position).applyMatrix4(frameToSpace)), color, distance: f.distance, decay: f.decay, view: inView });
+    }
   }
   return set;
 }
 
-let warnedCount = false;
-const _scratch = new Float32Array(PACKED_LIGHT_FLOATS * MAX_LIGHTS);
-
-/** Writes the lights into the uniforms (only values change, never the program); returns how many. */
-export function updateLightUniforms(u: LightUniforms, set: LightSet): number {
+/** Writes the lights into the uniforms (only values change, never the program); returns them as packed. */
+export function updateLightUniforms(u: LightUniforms, set: LightSet, renderer: WebGLRenderer): { lights: SourcedLight[]; global: number } {
   const packed = packLights(set);
-  if (packed.lights.length > MAX_LIGHTS && !warnedCount) {
-    warnedCount = true;
-    console.warn(`shading-lab: ${packed.lights.length} directional/point/spot lights in view; lit materials take at most ${MAX_LIGHTS} (directional first, then point, then spot); ignored: ${describeDropped(packed.lights, MAX_LIGHTS)}.`);
-  }
   u.slAmbientLight.value.setRGB(...packed.ambient);
   u.slHemisphereGradient.value.fromArray(packed.hemisphereGradient);
-  const texture = u.slLightData.value;
+  const texture = (u.slLightData.value = lightTextureFor(u.slLightData.value, packed.lights.length, renderer));
   const data = texture.image.data as Float32Array;
-  _scratch.set(data);
-  const n = writeLightTexels(packed.lights, data, NO_SHADOW_SLOT);
+  const used = Math.max(packed.lights.length, 1) * PACKED_LIGHT_FLOATS;
+  const before = data.slice(0, used);
+  u.slLightCount.value = writeLightTexels(packed.lights, data, NO_SHADOW_SLOT);
   // Upload only when a light changed: static scenes cost nothing per frame.
-  for (let i = 0; i < data.length; i++) {
-    if (data[i] !== _scratch[i]) {
+  for (let i = 0; i < used; i++) {
+    if (data[i] !== before[i]) {
       texture.needsUpdate = true;
       break;
     }
   }
-  u.slLightCount.value = n;
-  return n;
+  const rows = u.slLightRows.value;
+  for (let r = 0; r < rows.length; r++) rows[r].fromArray(data, r * 4);
+  return packed;
 }
 
-/** The lights of one scene seen by one camera, packed once, for every material that reads them. */
+const isZero = (values: ArrayLike<number>) => Array.prototype.every.call(values, (v: number) => v === 0);
+
+/** The lights of one scene seen by one camera (or a material's own), packed once a frame for every material that reads them. */
 export class LightPack {
   readonly uniforms = createLightUniforms();
-  count = 0;
+  /** What the scene holds, as the specialised programs are chosen by (lightFeatures.ts). */
+  features: LightFeatures = NO_FEATURES;
+  readonly clusters = new ClusterData();
+  get count(): number {
+    return this.uniforms.slLightCount.value;
+  }
 
   update(lights: readonly Light[], renderer: WebGLRenderer, camera: Camera, space: 'view' | 'world', fixed: readonly FixedLight[]): void {
-    const slots = assignShadowSlots(lights, renderer, this.uniforms);
-    this.count = updateLightUniforms(this.uniforms, lightSet(lights, fixed, camera, space, slots));
     const u = this.uniforms;
+    const slots = assignShadowSlots(lights, renderer, u);
+    const packed = updateLightUniforms(u, lightSet(lights, fixed, camera, space, slots), renderer);
     const toWorld = space === 'view' ? _toWorld.setFromMatrix4(camera.matrixWorld) : _toWorld.identity();
     applyFoldedProbes(foldProbes(probeCoefficients(lights), toWorld), u.slAmbientLight.value, u.slHemisphereGradient.value, u.slProbeQuadratic.value);
+    let shadows2D = 0;
+    let shadowsPoint = 0;
+    for (const slot of slots.values()) slot < SHADOW_SLOTS_2D ? shadows2D++ : shadowsPoint++;
+    this.features = {
+      count: packed.lights.length,
+      global: packed.global,
+      hemisphere: !isZero(u.slHemisphereGradient.value.elements),
+      probe: u.slProbeQuadratic.value.some((v) => v.x !== 0 || v.y !== 0 || v.z !== 0),
+      shadows2D,
+      shadowsPoint,
+    };
+    this.clusters.invalidate(packed.lights, packed.global, camera);
   }
 
   dispose(): void {
     this.uniforms.slLightData.value.dispose();
     this.uniforms.block.dispose();
+    this.clusters.dispose(this.uniforms);
   }
-}
-
-interface FramePacks {
-  frame: number;
-  lights: Light[];
-  packs: Partial<Record<'view' | 'world', LightPack>>;
-  fresh: Set<LightPack>;
-}
-// Per scene and camera: three uploads a uniform block once per frame, so each camera of a
-// frame (an ArrayCamera's, say) needs its own.
-const perScene = new WeakMap<Object3D, WeakMap<Camera, FramePacks>>();
-
-/** The scene's lights for this camera and frame, gathered once. */
-function framePacks(scene: Object3D, camera: Camera, renderer: WebGLRenderer): FramePacks {
-  const frame = renderer.info.render.frame;
-  let cameras = perScene.get(scene);
-  if (!cameras) perScene.set(scene, (cameras = new WeakMap()));
-  let f = cameras.get(camera);
-  if (!f) cameras.set(camera, (f = { frame: -1, lights: [], packs: {}, fresh: new Set() }));
-  if (f.frame !== frame) {
-    f.frame = frame;
-    f.lights = gatherLights(scene, camera);
-    f.fresh.clear();
-  }
-  return f;
-}
-
-function ownPack(own: Map<Camera, LightPack>, camera: Camera): LightPack {
-  let pack = own.get(camera);
-  if (!pack) own.set(camera, (pack = new LightPack()));
-  return pack;
-}
-
-/**
- * The pack a material reads: shared by every material of the scene in this lighting space,
- * or the material's own pack for this camera (kept in `own`) when it has fixed lights of its own;
- * either is packed (and uploaded if changed) once per scene, camera and frame, however many
- * meshes it draws.
- */
-export function lightPackFor(scene: Object3D, camera: Camera, renderer: WebGLRenderer, space: 'view' | 'world', fixed: readonly FixedLight[], own: Map<Camera, LightPack>): LightPack {
-  const f = framePacks(scene, camera, renderer);
-  const pack = fixed.length > 0 ? ownPack(own, camera) : (f.packs[space] ??= new LightPack());
-  if (!f.fresh.has(pack)) {
-    pack.update(f.lights, renderer, camera, space, fixed);
-    f.fresh.add(pack);
-  }
-  return pack;
 }

@@ -1,10 +1,12 @@
 import { expandShadingLabChunks } from '../glslChunks';
+import { INLINE_LIGHTS } from '../../params/lighting';
 import { NO_SHADOW_SLOT, shadowPars } from './shadowShaders';
+import { LIGHT_COUNT_COLOR } from './lightCountView';
 
 // The lights' uniforms (read by sl_phongSceneLights, sl_phongLightSlot, sl_probeIrradiance and
 // the shadow code), declared here: library files declare none. The block's members in the
 // order of LightPack's UniformsGroup (lightPack.ts), which lays them out as std140 does.
-const LIGHT_UNIFORMS = /* glsl */ `
+const lightUniforms = (stage: 'vertex' | 'fragment') => /* glsl */ `
 layout(std140) uniform SlLights {
   vec3 slAmbientLight;
   mat3 slHemisphereGradient;
@@ -12,9 +14,22 @@ layout(std140) uniform SlLights {
   mat4 slShadowMatrix[ ${NO_SHADOW_SLOT} ];
   vec4 slShadowParams[ ${NO_SHADOW_SLOT} ]; // x intensity (0 for an empty slot), y bias, z normalBias, w radius
   vec4 slShadowMapSize[ ${NO_SHADOW_SLOT} ]; // xy map size; zw the shadow camera's near and far (point lights)
+  vec4 slLightRows[ ${INLINE_LIGHTS * 4} ]; // the first ${INLINE_LIGHTS} lights' texels again, for SL_INLINE_LIGHTS
+  vec4 slClusterGrid; // tiles x, tiles y, depth slices, 1 if orthographic
+  vec4 slClusterParams; // the slicing's scale and bias, the first clustered light's row, light indices a row
 };
 uniform highp sampler2D slLightData;
 uniform int slLightCount;
+#ifdef SL_CLUSTERED
+uniform highp sampler2D slClusterTable;
+uniform highp sampler2D slClusterIndices;
+${stage === 'fragment' ? 'uniform mat4 projectionMatrix; // three sets it for every program; its fragment prefix does not declare it' : ''}
+#endif
+// The point the clusters are looked up at, in view space (whatever the lighting space).
+vec3 slViewPosition;
+#ifdef SL_DEBUG_LIGHT_COUNT
+float slLightsEvaluated;
+#endif
 `;
 
 // lightLoop 'unrolled': the light loop with the count written into the source
@@ -28,6 +43,51 @@ void slPhongUnrolledLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 
     slPhongLightSlot(sums, UNROLLED_LOOP_INDEX, p, n, e, specularColor, shininess);
   }
   #pragma unroll_loop_end
+#ifdef SL_DEBUG_LIGHT_COUNT
+  slLightsEvaluated = float(SL_UNROLLED_LIGHT_COUNT);
+#endif
+}
+#endif
+`;
+
+// lightLoop 'auto' with few lights: SL_INLINE_LIGHTS of them read from the block at constant
+// indices, written out (the preprocessor keeps those below the count), as three's unrolled loop is.
+const inlineLight = (i: number) => `#if SL_INLINE_LIGHTS > ${i}
+  slPhongPackedLight(sums, slLightRows[${4 * i}], slLightRows[${4 * i + 1}], slLightRows[${4 * i + 2}], slShadowOf(int(slLightRows[${4 * i + 3}].x)), p, n, e, specularColor, shininess);
+#endif`;
+const INLINE_LIGHT_LOOP = /* glsl */ `
+#ifdef SL_INLINE_LIGHTS
+void slPhongInlineLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 specularColor, float shininess) {
+${Array.from({ length: INLINE_LIGHTS }, (_, i) => inlineLight(i)).join('\n')}
+#ifdef SL_DEBUG_LIGHT_COUNT
+  slLightsEvaluated = float(SL_INLINE_LIGHTS);
+#endif
+}
+#endif
+`;
+
+// Clustered culling: the lights every pixel reads (rows 0 … global − 1), then the list of the
+// pixel's cluster (screen tile × depth slice, slClusterIndex), built on the CPU each frame
+// from the lights' ranges (clusterData.ts).
+const CLUSTERED_LIGHTS = /* glsl */ `
+#ifdef SL_CLUSTERED
+#include <sl_clusterIndex>
+void slPhongClusteredLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 specularColor, float shininess) {
+  int global = int(slClusterParams.z);
+  for (int i = 0; i < global; i++) slPhongLightSlot(sums, i, p, n, e, specularColor, shininess);
+  ivec3 c = slClusterIndex(slViewPosition, projectionMatrix, slClusterGrid, slClusterParams.xy);
+  vec2 cell = texelFetch(slClusterTable, ivec2(c.y * int(slClusterGrid.x) + c.x, c.z), 0).rg;
+  int first = int(cell.x);
+  int count = int(cell.y);
+  int perRow = int(slClusterParams.w);
+  for (int k = 0; k < count; k++) {
+    int at = first + k;
+    int light = int(texelFetch(slClusterIndices, ivec2(at - (at / perRow) * perRow, at / perRow), 0).r);
+    slPhongLightSlot(sums, light, p, n, e, specularColor, shininess);
+  }
+#ifdef SL_DEBUG_LIGHT_COUNT
+  slLightsEvaluated = float(global + count);
+#endif
 }
 #endif
 `;
@@ -37,10 +97,13 @@ void slPhongUnrolledLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 
  * `#include <sl_phongSceneLights>` and the eye vectors; three's resolver brings the rest.
  * Needs three's <common>, <bsdfs> and <lights_pars_begin> before it.
  */
-export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => /* glsl */ `${LIGHT_UNIFORMS}
+export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => /* glsl */ `${lightUniforms(stage)}
 ${shadowPars(stage)}
 #include <sl_phongLightSlot>
+#include <sl_phongPackedLight>
 ${UNROLLED_LIGHTS}
+${INLINE_LIGHT_LOOP}
+${CLUSTERED_LIGHTS}
 #include <sl_phongSceneLights>
 #include <sl_diffuseBrdf>
 #include <sl_specularBrdf>
@@ -106,6 +169,9 @@ uniform float shininess;
 varying vec3 vSlAmbient;
 varying vec3 vSlDiffuse;
 varying vec3 vSlSpecular;
+#ifdef SL_DEBUG_LIGHT_COUNT
+varying float vSlLightsEvaluated;
+#endif
 #endif
 `;
 
@@ -121,10 +187,14 @@ const VERTEX_LIGHTING = /* glsl */ `
   vec3 slN = normalize(transformedNormal);
 #endif
   slComputeShadows(slWorldPosition.xyz, vSlShadowNormal); // every factor 1 without SL_SHADOWS
+  slViewPosition = mvPosition.xyz;
   SlLightSums slSums = slPhongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
   vSlAmbient = slSums.ambient;
   vSlDiffuse = slSums.diffuse;
   vSlSpecular = slSums.specular;
+#ifdef SL_DEBUG_LIGHT_COUNT
+  vSlLightsEvaluated = slLightsEvaluated;
+#endif
 #endif
 `;
 
@@ -204,8 +274,12 @@ const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
   vec3 geometryClearcoatNormal = vec3( 0.0 );
 #ifdef SL_VERTEX_SHADING
   SlLightSums slSums = SlLightSums(vSlAmbient, vSlDiffuse, vSlSpecular);
+#ifdef SL_DEBUG_LIGHT_COUNT
+  slLightsEvaluated = vSlLightsEvaluated;
+#endif
 #else
   slComputeShadows(vSlWorldPosition, vSlShadowNormal);
+  slViewPosition = geometryPosition;
 #ifdef SL_WORLD_SPACE
   vec3 slP = vSlWorldPosition;
   vec3 slN = transformNormalByInverseViewMatrix(normal, viewMatrix);
@@ -230,8 +304,14 @@ ${lightingGlsl('fragment')}
 varying vec3 vSlAmbient;
 varying vec3 vSlDiffuse;
 varying vec3 vSlSpecular;
+#ifdef SL_DEBUG_LIGHT_COUNT
+varying float vSlLightsEvaluated;
+#endif
 #endif
 ${SPACE}
+#ifdef SL_DEBUG_LIGHT_COUNT
+${LIGHT_COUNT_COLOR}
+#endif
 uniform vec3 slAmbient;
 // The surface part of the colour (map, vertex colour, pattern …) without c_d: an own c_a multiplies it.
 vec3 slAmbientSurface = vec3( 1.0 );
@@ -339,6 +419,9 @@ ${FRAGMENT_SHADING}
 #include <fog_fragment>
 #include <premultiplied_alpha_fragment>
 #include <dithering_fragment>
+#if defined( SL_LIT ) && defined( SL_DEBUG_LIGHT_COUNT )
+  gl_FragColor = vec4( slLightCountColor( slLightsEvaluated ), 1.0 ); // the debug view, in display colours (its legend's)
+#endif
 }
 `;
 }

@@ -11,12 +11,15 @@ export interface LightSet {
   ambient: Vec3;
   hemisphere: { direction: Vec3; skyColor: Vec3; groundColor: Vec3 }[];
   directional: { direction: Vec3; color: Vec3; shadowSlot?: number; name?: string }[];
-  point: { position: Vec3; color: Vec3; distance: number; decay: number; shadowSlot?: number; name?: string }[];
-  spot: { position: Vec3; direction: Vec3; color: Vec3; distance: number; decay: number; coneCos: number; penumbraCos: number; shadowSlot?: number; name?: string }[];
+  point: { position: Vec3; color: Vec3; distance: number; decay: number; shadowSlot?: number; name?: string; view?: Vec3 }[];
+  spot: { position: Vec3; direction: Vec3; color: Vec3; distance: number; decay: number; coneCos: number; penumbraCos: number; shadowSlot?: number; name?: string; view?: Vec3 }[];
 }
 
-/** A packed light and where it came from (for the warning that names the lights dropped). */
-export type SourcedLight = PackedLight & { kind: 'DirectionalLight' | 'PointLight' | 'SpotLight'; name?: string };
+/**
+ * A packed light and where it came from; `range` (the cut-off distance, 0 for none) and `view`
+ * (its position in view space) are what clustered culling bins it by.
+ */
+export type SourcedLight = PackedLight & { kind: 'DirectionalLight' | 'PointLight' | 'SpotLight'; name?: string; range: number; view?: Vec3 };
 
 const unit = (v: Vec3): Vec3 => {
   const k = 1 / Math.hypot(v[0], v[1], v[2]);
@@ -44,9 +47,11 @@ export const NO_CONE = [0, 0, 0, 1] as const;
 
 /**
  * Folds ambient and hemisphere lights into base + gradient·n and packs the rest into one
- * list, in this order: directional, point, spot (so past MAX_LIGHTS spot lights go first).
+ * list: first the lights every pixel reads (directional, then point and spot lights of
+ * unlimited range), then those of finite range (point, then spot), which clustered culling
+ * bins; `global` is how many come first.
  */
-export function packLights(set: LightSet): PackedLights & { lights: SourcedLight[] } {
+export function packLights(set: LightSet): PackedLights & { lights: SourcedLight[]; global: number } {
   const ambient: [number, number, number] = [...set.ambient];
   const g = [0, 0, 0, 0, 0, 0, 0, 0, 0];
   for (const h of set.hemisphere) {
@@ -57,17 +62,18 @@ export function packLights(set: LightSet): PackedLights & { lights: SourcedLight
       for (let j = 0; j < 3; j++) g[j * 3 + i] += 0.5 * (h.skyColor[i] - h.groundColor[i]) * up[j];
     }
   }
-  const lights: SourcedLight[] = [
-    ...set.directional.map((d) => ({ kind: 'DirectionalLight' as const, name: d.name, position: [...unit(d.direction), -1] as const, colorCutoff: [...d.color, 0] as const, spot: NO_CONE, shadowSlot: d.shadowSlot })),
-    ...set.point.map((p) => ({ kind: 'PointLight' as const, name: p.name, position: [...p.position, decayOf(p.decay)] as const, colorCutoff: [...p.color, inverseCutoff(p.distance)] as const, spot: NO_CONE, shadowSlot: p.shadowSlot })),
-    ...set.spot.map((s) => {
-      const [spotScale, spotOffset] = spotScaleOffset(s.coneCos, s.penumbraCos);
-      const axis = unit(s.direction);
-      const spot = [axis[0] * spotScale, axis[1] * spotScale, axis[2] * spotScale, spotOffset] as const;
-      return { kind: 'SpotLight' as const, name: s.name, position: [...s.position, decayOf(s.decay)] as const, colorCutoff: [...s.color, inverseCutoff(s.distance)] as const, spot, shadowSlot: s.shadowSlot };
-    }),
-  ];
-  return { ambient, hemisphereGradient: g as Mat3, lights };
+  const point = set.point.map((p): SourcedLight => ({ kind: 'PointLight', name: p.name, position: [...p.position, decayOf(p.decay)], colorCutoff: [...p.color, inverseCutoff(p.distance)], spot: NO_CONE, shadowSlot: p.shadowSlot, range: p.distance, view: p.view }));
+  const spot = set.spot.map((s): SourcedLight => {
+    const [spotScale, spotOffset] = spotScaleOffset(s.coneCos, s.penumbraCos);
+    const axis = unit(s.direction);
+    const cone = [axis[0] * spotScale, axis[1] * spotScale, axis[2] * spotScale, spotOffset] as const;
+    return { kind: 'SpotLight', name: s.name, position: [...s.position, decayOf(s.decay)], colorCutoff: [...s.color, inverseCutoff(s.distance)], spot: cone, shadowSlot: s.shadowSlot, range: s.distance, view: s.view };
+  });
+  const directional = set.directional.map((d): SourcedLight => ({ kind: 'DirectionalLight', name: d.name, position: [...unit(d.direction), -1], colorCutoff: [...d.color, 0], spot: NO_CONE, shadowSlot: d.shadowSlot, range: 0 }));
+  const unlimited = (L: SourcedLight) => !(L.range > 0);
+  const global = [...directional, ...point.filter(unlimited), ...spot.filter(unlimited)];
+  const finite = [...point, ...spot].filter((L) => !unlimited(L));
+  return { ambient, hemisphereGradient: g as Mat3, lights: [...global, ...finite], global: global.length };
 }
 
 /** A light that adds exactly nothing anywhere: row 0 when there are none, so the shader's loop needs no guard. */
@@ -79,7 +85,7 @@ export const BLACK_LIGHT: PackedLight = { position: [0, 0, 1, -1], colorCutoff: 
  */
 export function writeLightTexels(lights: readonly PackedLight[], out: Float32Array, noShadow = 0): number {
   const n = Math.min(lights.length, Math.floor(out.length / PACKED_LIGHT_FLOATS));
-  const rows = n > 0 ? lights.slice(0, n) : [BLACK_LIGHT];
+  const rows = n > 0 ? (n < lights.length ? lights.slice(0, n) : lights) : [BLACK_LIGHT];
   rows.forEach((L, i) => {
     out.set(L.position, i * PACKED_LIGHT_FLOATS);
     out.set(L.colorCutoff, i * PACKED_LIGHT_FLOATS + 4);
@@ -87,18 +93,4 @@ export function writeLightTexels(lights: readonly PackedLight[], out: Float32Arr
     out.set([L.shadowSlot ?? noShadow, 0, 0, 0], i * PACKED_LIGHT_FLOATS + 12);
   });
   return n;
-}
-
-/** "2 SpotLight ("rim", "key"), 1 PointLight": the lights past `kept`, by kind, with their names where they have one. */
-export function describeDropped(lights: readonly SourcedLight[], kept: number): string {
-  const byKind = new Map<string, string[]>();
-  for (const L of lights.slice(kept)) {
-    const names = byKind.get(L.kind) ?? [];
-    names.push(L.name ?? '');
-    byKind.set(L.kind, names);
-  }
-  return [...byKind].map(([kind, names]) => {
-    const named = names.filter((s) => s !== '').map((s) => JSON.stringify(s));
-    return `${names.length} ${kind}${named.length ? ` (${named.join(', ')})` : ''}`;
-  }).join(', ');
 }

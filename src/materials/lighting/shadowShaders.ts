@@ -33,10 +33,15 @@ function threeShadowFunctions(stage: Stage): string {
 // slot's normalBias, into the light's shadow space, filtered as three filters it. An empty
 // slot (intensity 0) is skipped by a branch on a uniform, which a GPU takes for all its
 // lanes at once (a CPU rasteriser like SwiftShader still pays for both sides).
+// A program specialised to the scene (SL_SPECIALISED) has only the slots in use (SL_SHADOW_*_USED).
 const slot2D = (i: number) => /* glsl */ `
-  if (slShadowParams[${i}].x > 0.0) slShadow2D[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);`;
+#if !defined( SL_SPECIALISED ) || SL_SHADOW_2D_USED > ${i}
+  if (slShadowParams[${i}].x > 0.0) slShadow2D[${i}] = slShadowFactor2D(slShadowMap[${i}], ${i}, worldPosition, worldNormal);
+#endif`;
 const slotPoint = (i: number) => /* glsl */ `
-  if (slShadowParams[${SHADOW_SLOTS_2D + i}].x > 0.0) slShadowPoint[${i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);`;
+#if !defined( SL_SPECIALISED ) || SL_SHADOW_POINT_USED > ${i}
+  if (slShadowParams[${SHADOW_SLOTS_2D + i}].x > 0.0) slShadowPoint[${i}] = slShadowFactorPoint(slPointShadowMap[${i}], ${SHADOW_SLOTS_2D + i}, worldPosition, worldNormal);
+#endif`;
 const range = (n: number) => Array.from({ length: n }, (_, i) => i);
 
 type Stage = 'vertex' | 'fragment';
@@ -54,9 +59,13 @@ vec${SHADOW_SLOTS_POINT} slShadowPoint;
 // The slot's factor by a one-hot select in registers: an array indexed by a per-pixel value is
 // a memory gather per pixel on a CPU rasteriser (SwiftShader), and costs as much as the light.
 float slShadowOf(int slot) {
+#if defined( SL_SPECIALISED ) && SL_SHADOW_2D_USED == 0 && SL_SHADOW_POINT_USED == 0
+  return 1.0; // no shadow in the scene
+#else
   vec${SHADOW_SLOTS_2D} a = vec${SHADOW_SLOTS_2D}(equal(ivec${SHADOW_SLOTS_2D}(slot), ivec${SHADOW_SLOTS_2D}(${range(SHADOW_SLOTS_2D).join(', ')})));
   vec${SHADOW_SLOTS_POINT} b = vec${SHADOW_SLOTS_POINT}(equal(ivec${SHADOW_SLOTS_POINT}(slot), ivec${SHADOW_SLOTS_POINT}(${range(SHADOW_SLOTS_POINT).map((i) => SHADOW_SLOTS_2D + i).join(', ')})));
   return dot(a, slShadow2D) + dot(b, slShadowPoint) + float(slot == SL_NO_SHADOW);
+#endif
 }
 #ifdef SL_SHADOWS
 ${threeShadowFunctions(stage)}

@@ -33,7 +33,7 @@ function pointLights(n: number, extra: number): Light[] {
   });
 }
 
-/** The same sphere under `kept` lights, and under those plus `extra` past MAX_LIGHTS; with the warnings of each render. */
+/** The same sphere under `kept` lights, and under those plus `extra` bright red ones; with the warnings of each render. */
 export function renderLightsPastTheLimit(args: { kept: number; extra: number }) {
   const r = renderer(96, 96);
   const draw = (lights: Light[]) => {
@@ -47,7 +47,7 @@ export function renderLightsPastTheLimit(args: { kept: number; extra: number }) 
 }
 
 /**
- * MAX_LIGHTS + 1 lights of every kind, the scene listing the spot light first: a red spot,
+ * kept + 1 lights of every kind, the scene listing the spot light first: a red spot,
  * `kept` − 1 dim point lights, a green directional light. The pictures with all of them,
  * without the spot, and without the directional light; with the warnings of the first.
  */
