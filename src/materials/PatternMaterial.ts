@@ -28,8 +28,9 @@ export class PatternMaterial extends LitMaterial<PatternOptions> {
 
   static readonly schema = PATTERN_SCHEMA;
 
-  constructor(options: PatternOptions = {}) {
-    super('PatternMaterial', PATTERN_SCHEMA, options);
+  // null and undefined are no options, as three's materials take them.
+  constructor(options: PatternOptions | null = {}) {
+    super('PatternMaterial', PATTERN_SCHEMA, options ?? {});
     Object.defineProperty(this, 'isPatternMaterial', { value: true });
   }
 

@@ -37,8 +37,9 @@ export class PhongModelMaterial extends LitMaterial<PhongModelOptions> {
 
   static readonly schema = PHONG_MODEL_SCHEMA;
 
-  constructor(options: PhongModelOptions = {}) {
-    super('PhongModelMaterial', PHONG_MODEL_SCHEMA, options, PARAMETERS);
+  // null and undefined are no options, as three's materials take them.
+  constructor(options: PhongModelOptions | null = {}) {
+    super('PhongModelMaterial', PHONG_MODEL_SCHEMA, options ?? {}, PARAMETERS);
     Object.defineProperty(this, 'isPhongModelMaterial', { value: true });
   }
 

@@ -1,7 +1,8 @@
 import { Material, MeshPhongMaterial, ShaderMaterial, type MaterialJSON, type ShaderMaterialJSON, type Texture } from 'three';
-import { OptionError, validateOptions, validateParam, type ParamValue, type Schema } from '../params/schema';
+import { hasOwn, OptionError, optionsArgument, ownEntries, validateOptions, validateParam, type ParamValue, type Schema } from '../params/schema';
+import { threeFieldsFromJSON } from '../params/threeJSON';
 import { assignThreeParameter, checkThreeParameter, MATERIAL_PARAMETERS, type Kind } from '../params/threeParameters';
-import { optionsFromJSON, optionsToJSON, type JSONMeta } from './optionsJSON';
+import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from './optionsJSON';
 
 type ThreeTable = Record<string, Kind>;
 
@@ -31,7 +32,7 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
   declare readonly owner: string;
   declare readonly threeParameters: ThreeTable;
 
-  protected constructor(owner: string, schema: Schema, options: object, threeParameters: ThreeTable = {}) {
+  protected constructor(owner: string, schema: Schema, options: object | null | undefined, threeParameters: ThreeTable = {}) {
     // Before super(): three's Material constructor assigns some options (vertexColors …), which the accessors must catch.
     installSchemaProperties(new.target, schema);
     super();
@@ -40,7 +41,7 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
     Object.defineProperty(this, 'threeParameters', { value: threeParameters });
     this.type = owner;
     // Validate everything before touching any state, so a bad option leaves nothing half-built.
-    const { own, three } = this.splitOptions(options as Record<string, unknown>);
+    const { own, three } = this.splitOptions(optionsArgument(owner, options));
     const values = { ...validateOptions(owner, schema, {}, '', true), ...validateOptions(owner, schema, own) };
     this.params = {};
     for (const name of Object.keys(threeParameters)) (this as unknown as Record<string, unknown>)[name] = threeDefault(name);
@@ -59,16 +60,18 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
   protected static readonly aliases: Record<string, string> = { color: 'diffuse' };
 
   // Options of ours and three's parameters, each checked; three's `color` is our `diffuse`.
+  // Own keys only, looked up as own properties: '__proto__' or 'toString' is an unknown option like any other.
   private splitOptions(options: Record<string, unknown>): { own: Record<string, unknown>; three: Record<string, unknown> } {
     const own: Record<string, unknown> = {};
     const three: Record<string, unknown> = {};
-    for (const [key, value] of Object.entries(options)) {
+    const entries = ownEntries(this.owner, options);
+    for (const [key, value] of entries) {
       if (value === undefined) continue;
-      const alias = SchemaMaterial.aliases[key];
-      if (alias && alias in this.schema) {
-        if (options[alias] !== undefined) throw new OptionError(this.owner, key, value, `only one of "${key}" and "${alias}" (the same colour)`);
+      const alias = this.aliasOf(key);
+      if (alias) {
+        if (entries.some(([k, v]) => k === alias && v !== undefined)) throw new OptionError(this.owner, key, value, `only one of "${key}" and "${alias}" (the same colour)`);
         own[alias] = value;
-      } else if (!(key in this.schema) && key in this.threeParameters) {
+      } else if (!hasOwn(this.schema, key) && hasOwn(this.threeParameters, key)) {
         checkThreeParameter(this.owner, this.threeParameters, key, value);
         three[key] = value;
       } else {
@@ -82,19 +85,33 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
     for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
   }
 
+  // The option an alias names (three's `color` → `diffuse`), where this material has that option.
+  private aliasOf(key: string): string | undefined {
+    const alias = hasOwn(SchemaMaterial.aliases, key) ? SchemaMaterial.aliases[key] : undefined;
+    return alias !== undefined && hasOwn(this.schema, alias) ? alias : undefined;
+  }
+
+  // The option a name stands for, or an OptionError listing the known ones (as the constructor gives).
+  private optionName(name: string, value: unknown): string {
+    if (typeof name === 'string' && hasOwn(this.schema, name)) return name;
+    const alias = typeof name === 'string' ? this.aliasOf(name) : undefined;
+    if (alias) return alias;
+    throw new OptionError(this.owner, String(name), value, `a known option: ${Object.keys(this.schema).join(', ')}`);
+  }
+
   /** Validates and applies one option: the path every property setter takes. */
   setParam(name: string, value: unknown): void {
-    const spec = this.schema[name];
-    this.storeParam(name, validateParam(this.owner, name, spec, value));
+    const option = this.optionName(name, value);
+    this.storeParam(option, validateParam(this.owner, option, this.schema[option], value));
   }
 
   getParam(name: string): ParamValue {
-    return this.params[name];
+    return this.params[this.optionName(name, undefined)];
   }
 
-  /** Sets several options (ours and three's) at once; all are validated before any is applied. */
-  setOptions(options: Options): this {
-    const { own, three } = this.splitOptions(options as Record<string, unknown>);
+  /** Sets several options (ours and three's) at once; all are validated before any is applied. null and undefined set none, as in three. */
+  setOptions(options: Options | null | undefined): this {
+    const { own, three } = this.splitOptions(optionsArgument(this.owner, options));
     const values = validateOptions(this.owner, this.schema, own);
     for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
     this.setThreeParameters(three);
@@ -125,7 +142,7 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
       this.initShader();
       for (const [key, value] of Object.entries(source.params)) this.setParam(key, value);
       for (const key of Object.keys(this.threeParameters)) {
-        if (key in MATERIAL_PARAMETERS) continue; // Material.copy did those
+        if (hasOwn(MATERIAL_PARAMETERS, key)) continue; // Material.copy did those
         assignThreeParameter(this as unknown as Record<string, unknown>, key, (source as unknown as Record<string, unknown>)[key]);
       }
     }
@@ -139,11 +156,19 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
     return Object.assign(data, { shadingLab: optionsToJSON(this.schema, this.params, meta) }) as unknown as ShaderMaterialJSON;
   }
 
-  /** Restores what toJSON wrote; MaterialLoader calls it after `MaterialLoader.registerMaterial(type, Class)`. */
+  /**
+   * Restores what toJSON wrote; MaterialLoader calls it after `MaterialLoader.registerMaterial(type, Class)`.
+   * Every field read is checked first (an OptionError names the first bad one, and the material
+   * is left as it was): our options from the shadingLab block, three's fields of this material's
+   * parameters from the rest. Three's fields for our options (color, shininess, map …) are left
+   * to the block, which holds them all.
+   */
   override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
-    Material.prototype.fromJSON.call(this, json, textures);
-    const ours = (json as MaterialJSON & { shadingLab?: Record<string, unknown> }).shadingLab;
-    if (ours) this.setOptions(optionsFromJSON(this.schema, ours, textures) as Options);
+    const data = optionsArgument(this.owner, json);
+    const ours = optionsFromJSON(this.owner, this.schema, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
+    const three = threeFieldsFromJSON(this.owner, this.threeParameters, data, textures);
+    Material.prototype.fromJSON.call(this, three as unknown as MaterialJSON, textures);
+    this.setOptions(ours as Options);
     return this;
   }
 }

@@ -49,8 +49,9 @@ export class TextureMaterial extends LitMaterial<TextureMaterialOptions> {
 
   static readonly schema = TEXTURE_SCHEMA;
 
-  constructor(options: TextureMaterialOptions = {}) {
-    super('TextureMaterial', TEXTURE_SCHEMA, options);
+  // null and undefined are no options, as three's materials take them.
+  constructor(options: TextureMaterialOptions | null = {}) {
+    super('TextureMaterial', TEXTURE_SCHEMA, options ?? {});
     Object.defineProperty(this, 'isTextureMaterial', { value: true });
     // three's shadow pass displaces with the material's displacementMap, displacementScale and
     // displacementBias (WebGLShadowMap's depth material copies them): without a bias of ours it

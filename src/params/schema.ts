@@ -1,4 +1,6 @@
 import { Color, Texture, Vector3, type ColorRepresentation } from 'three';
+import { COLOR_STRING_FORMS, parseColorString } from './colorString';
+import { describe, quoteName, UNREADABLE } from './describe';
 
 /**
  * One declaration per option. The same entry drives validation (here), the lab's
@@ -78,7 +80,7 @@ export interface TextSpec extends BaseSpec {
 
 export type Schema = Readonly<Record<string, ParamSpec>>;
 
-/** The error every bad option throws: it names the option, the value and what is allowed. */
+/** The error every bad option throws: it names the option, the value and what is allowed (each cut to one short line). */
 export class OptionError extends Error {
   constructor(
     readonly owner: string,
@@ -86,28 +88,52 @@ export class OptionError extends Error {
     readonly value: unknown,
     readonly allowed: string,
   ) {
-    super(`${owner}: option "${option}" got ${describe(value)}; allowed: ${allowed}`);
+    super(`${owner}: option ${quoteName(option)} got ${describe(value)}; allowed: ${allowed}`);
     this.name = 'OptionError';
   }
 }
 
-export function describe(value: unknown): string {
-  // Long text (a shader edit) is cut, so the message stays one readable line.
-  if (typeof value === 'string') return value.length > 80 ? `${JSON.stringify(value.slice(0, 60))}… (${value.length} characters)` : JSON.stringify(value);
-  if (typeof value === 'number') return Number.isNaN(value) ? 'NaN' : String(value);
-  if (value === null || value === undefined) return String(value);
-  if (Array.isArray(value)) return `[${value.map(describe).join(', ')}]`;
-  if (typeof value === 'object') {
-    const ctor = (value as object).constructor?.name;
-    return ctor && ctor !== 'Object' ? `a ${ctor}` : JSON.stringify(value) ?? 'an object';
+export { describe };
+
+/** Own properties only: an options object from JSON may hold '__proto__', 'constructor', 'toString' … as keys. */
+export function hasOwn(object: object, key: string): boolean {
+  return Object.prototype.hasOwnProperty.call(object, key);
+}
+
+/**
+ * The options argument of a constructor or setOptions: null and undefined are no options,
+ * as three's materials take them (Material.setValues); anything but a plain object is refused.
+ */
+export function optionsArgument(owner: string, options: unknown): Record<string, unknown> {
+  if (options === null || options === undefined) return {};
+  if (typeof options !== 'object' || Array.isArray(options)) throw new OptionError(owner, '(options)', options, 'an object of options, or null or undefined');
+  return options as Record<string, unknown>;
+}
+
+/**
+ * The own enumerable entries of an options object, each read once. A key whose getter throws,
+ * or an object whose keys cannot be listed (a revoked Proxy), is an OptionError naming it.
+ */
+export function ownEntries(owner: string, options: object, prefix = ''): [string, unknown][] {
+  let keys: string[];
+  try {
+    keys = Object.keys(options);
+  } catch {
+    throw new OptionError(owner, prefix || '(options)', UNREADABLE, 'an object whose keys can be listed');
   }
-  return `${typeof value} ${String(value)}`;
+  return keys.map((key) => {
+    try {
+      return [key, (options as Record<string, unknown>)[key]];
+    } catch {
+      throw new OptionError(owner, prefix + key, UNREADABLE, 'a value that can be read (its getter threw)');
+    }
+  });
 }
 
 export function allowedText(spec: ParamSpec): string {
   switch (spec.type) {
     case 'color':
-      return `a colour (THREE.Color, 0xrrggbb number, CSS colour string or [r, g, b] in 0..1)${spec.nullable ? ' or null' : ''}`;
+      return `a colour (THREE.Color, 0xrrggbb number, [r, g, b] of numbers ≥ 0, or a CSS colour string: ${COLOR_STRING_FORMS})${spec.nullable ? ' or null' : ''}`;
     case 'number': {
       const kind = spec.integer ? 'an integer' : 'a finite number';
       const lo = spec.min === undefined ? '' : `${spec.exclusiveMin ? '>' : '≥'} ${spec.min}`;
@@ -132,63 +158,51 @@ export function allowedText(spec: ParamSpec): string {
 /** Validated values: colours become THREE.Color, vectors THREE.Vector3, lists arrays of validated objects. */
 export type ParamValue = Color | number | string | boolean | Texture | null | Vector3 | Record<string, unknown>[];
 
-function isColorString(value: string): boolean {
-  // THREE.Color.setStyle only warns on bad input; check the forms it really parses.
-  if (/^#([0-9a-f]{3}|[0-9a-f]{6})$/i.test(value)) return true;
-  if (/^(rgb|rgba|hsl|hsla)\(/i.test(value)) return true;
-  return Object.prototype.hasOwnProperty.call(Color.NAMES, value.toLowerCase());
+/**
+ * Checks one value against its spec and returns it normalised, or throws OptionError.
+ * A value that throws while it is looked at (a Proxy, a getter) is refused the same way:
+ * whatever comes in, the only error that comes out names the option.
+ */
+export function validateParam(owner: string, name: string, spec: ParamSpec, value: unknown): ParamValue {
+  let out: ParamValue | typeof BAD;
+  try {
+    out = check(owner, name, spec, value);
+  } catch (e) {
+    if (e instanceof OptionError) throw e;
+    throw new OptionError(owner, name, value, allowedText(spec));
+  }
+  if (out === BAD) throw new OptionError(owner, name, value, allowedText(spec));
+  return out;
 }
 
-/** Checks one value against its spec and returns it normalised, or throws OptionError. */
-export function validateParam(owner: string, name: string, spec: ParamSpec, value: unknown): ParamValue {
-  const fail = (): never => {
-    throw new OptionError(owner, name, value, allowedText(spec));
-  };
+const BAD = Symbol('bad');
+const isFiniteTriple = (v: unknown): v is [number, number, number] =>
+  Array.isArray(v) && v.length === 3 && v.every((c) => typeof c === 'number' && Number.isFinite(c));
+
+function check(owner: string, name: string, spec: ParamSpec, value: unknown): ParamValue | typeof BAD {
   switch (spec.type) {
-    case 'color': {
-      if (value === null && spec.nullable) return null;
-      if (value instanceof Color) return value.clone();
-      if (typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= 0xffffff) return new Color(value);
-      if (typeof value === 'string' && isColorString(value.trim())) return new Color(value.trim());
-      if (Array.isArray(value) && value.length === 3 && value.every((c) => typeof c === 'number' && Number.isFinite(c) && c >= 0)) {
-        return new Color().setRGB(value[0], value[1], value[2]);
-      }
-      return fail();
-    }
+    case 'color':
+      return checkColor(spec, value);
     case 'number': {
-      if (typeof value !== 'number' || !Number.isFinite(value)) return fail();
-      if (spec.integer && !Number.isInteger(value)) return fail();
-      if (spec.min !== undefined && (spec.exclusiveMin ? value <= spec.min : value < spec.min)) return fail();
-      if (spec.max !== undefined && value > spec.max) return fail();
+      if (typeof value !== 'number' || !Number.isFinite(value)) return BAD;
+      if (spec.integer && !Number.isInteger(value)) return BAD;
+      if (spec.min !== undefined && (spec.exclusiveMin ? value <= spec.min : value < spec.min)) return BAD;
+      if (spec.max !== undefined && value > spec.max) return BAD;
       return value;
     }
     case 'enum':
-      if (typeof value !== 'string' || !spec.values.includes(value)) return fail();
-      return value;
+      return typeof value === 'string' && spec.values.includes(value) ? value : BAD;
     case 'boolean':
-      if (typeof value !== 'boolean') return fail();
-      return value;
+      return typeof value === 'boolean' ? value : BAD;
     case 'texture':
-      if (value === null || value === undefined) return null;
-      if (!(value as Texture).isTexture) return fail();
-      return value as Texture;
-    case 'vector3': {
-      if ((value as Vector3)?.isVector3) {
-        const v = value as Vector3;
-        if (![v.x, v.y, v.z].every(Number.isFinite)) return fail();
-        return v.clone();
-      }
-      if (Array.isArray(value) && value.length === 3 && value.every((c) => typeof c === 'number' && Number.isFinite(c))) {
-        return new Vector3(value[0], value[1], value[2]);
-      }
-      return fail();
-    }
+      return checkTexture(owner, name, value);
+    case 'vector3':
+      return checkVector3(value);
     case 'text':
-      if (typeof value !== 'string' || value.length > spec.maxLength) return fail();
-      return value;
+      return typeof value === 'string' && value.length <= spec.maxLength ? value : BAD;
     case 'list': {
-      if (!Array.isArray(value) || value.length > spec.max) return fail();
-      return value.map((item, i) => {
+      if (!Array.isArray(value) || value.length > spec.max) return BAD;
+      return Array.from(value, (item: unknown, i) => {
         if (item === null || typeof item !== 'object' || Array.isArray(item)) {
           throw new OptionError(owner, `${name}[${i}]`, item, `an object with keys ${Object.keys(spec.item).join(', ')}`);
         }
@@ -198,9 +212,43 @@ export function validateParam(owner: string, name: string, spec: ParamSpec, valu
   }
 }
 
+function checkColor(spec: ColorSpec, value: unknown): Color | null | typeof BAD {
+  if (value === null && spec.nullable) return null;
+  if (value instanceof Color) return value.clone();
+  if (typeof value === 'number') return Number.isInteger(value) && value >= 0 && value <= 0xffffff ? new Color(value) : BAD;
+  if (typeof value === 'string') return parseColorString(value) ?? BAD;
+  // [r, g, b] in three's working (linear) space, like Color.setRGB; above 1 is allowed (HDR), below 0 is not.
+  if (isFiniteTriple(value) && value.every((c) => c >= 0)) return new Color().setRGB(value[0], value[1], value[2]);
+  return BAD;
+}
+
+/**
+ * A texture option takes a THREE.Texture of the copy of three this library imports. A
+ * look-alike ({ isTexture: true }) would fail later in the renderer, far from its cause; and a
+ * texture of a second copy of three is mixed by the material with its own copy's objects (the
+ * sampler copies of TextureMaterial, the mip colours), which three itself warns against
+ * ("Multiple instances of Three.js being imported"). three is a peer dependency: one copy.
+ */
+function checkTexture(owner: string, name: string, value: unknown): Texture | null | typeof BAD {
+  if (value === null || value === undefined) return null;
+  if (value instanceof Texture) return value;
+  if (typeof value === 'object' && (value as { isTexture?: unknown }).isTexture === true) {
+    throw new OptionError(owner, name, value, 'a THREE.Texture of the three that shading-lab imports, or null (this object says isTexture but is not one: a look-alike, or a texture of a second copy of three)');
+  }
+  return BAD;
+}
+
+function checkVector3(value: unknown): Vector3 | typeof BAD {
+  if (isFiniteTriple(value)) return new Vector3(value[0], value[1], value[2]);
+  // A THREE.Vector3, or any { x, y, z } of finite numbers (what the option's type takes).
+  if (value === null || typeof value !== 'object' || Array.isArray(value)) return BAD;
+  const { x, y, z } = value as { x?: unknown; y?: unknown; z?: unknown };
+  return [x, y, z].every((c) => typeof c === 'number' && Number.isFinite(c)) ? new Vector3(x as number, y as number, z as number) : BAD;
+}
+
 /**
  * Validates a whole options object: unknown keys are errors (a typo must not be
- * silently ignored). With `fill`, missing options take their defaults.
+ * silently ignored), own keys only. With `fill`, missing options take their defaults.
  */
 export function validateOptions(
   owner: string,
@@ -210,16 +258,14 @@ export function validateOptions(
   fill = false,
 ): Record<string, ParamValue> {
   const out: Record<string, ParamValue> = {};
-  for (const key of Object.keys(options)) {
-    if (!Object.prototype.hasOwnProperty.call(schema, key)) {
-      throw new OptionError(owner, prefix + key, options[key], `a known option: ${Object.keys(schema).join(', ')}`);
-    }
-    if (options[key] === undefined) continue;
-    out[key] = validateParam(owner, prefix + key, schema[key], options[key]);
+  for (const [key, value] of ownEntries(owner, options, prefix)) {
+    if (!hasOwn(schema, key)) throw new OptionError(owner, prefix + key, value, `a known option: ${Object.keys(schema).join(', ')}`);
+    if (value === undefined) continue;
+    out[key] = validateParam(owner, prefix + key, schema[key], value);
   }
   if (fill) {
     for (const [key, spec] of Object.entries(schema)) {
-      if (!(key in out)) out[key] = validateParam(owner, prefix + key, spec, defaultOf(spec));
+      if (!hasOwn(out, key)) out[key] = validateParam(owner, prefix + key, spec, defaultOf(spec));
     }
   }
   return out;

@@ -29,9 +29,10 @@ import {
   SubtractEquation,
   SubtractiveBlending,
   TangentSpaceNormalMap,
+  Texture,
   Vector2,
-  type Texture,
 } from 'three';
+import { COLOR_STRING_FORMS, parseColorString } from './colorString';
 import { OptionError } from './schema';
 
 /**
@@ -162,7 +163,7 @@ function allowed(k: Kind): string {
     case 'stringOrNull':
       return 'a string or null';
     case 'color':
-      return 'a THREE.Color, 0xrrggbb number or CSS colour string';
+      return `a THREE.Color, 0xrrggbb number or CSS colour string (${COLOR_STRING_FORMS})`;
     case 'texture':
       return 'a THREE.Texture or null';
     case 'vector2':
@@ -193,9 +194,10 @@ function valid(k: Kind, v: unknown): boolean {
     case 'stringOrNull':
       return v === null || typeof v === 'string';
     case 'color':
-      return v instanceof Color || (typeof v === 'number' && Number.isInteger(v)) || typeof v === 'string';
+      return v instanceof Color || (typeof v === 'number' && Number.isInteger(v) && v >= 0 && v <= 0xffffff) || (typeof v === 'string' && parseColorString(v) !== null);
     case 'texture':
-      return v === null || (v as Texture)?.isTexture === true;
+      // this copy of three's Texture, as the options of ours take (see checkTexture in schema.ts)
+      return v === null || v instanceof Texture;
     case 'vector2':
       return v instanceof Vector2;
     case 'euler':
@@ -212,7 +214,13 @@ function valid(k: Kind, v: unknown): boolean {
 /** Checks one three parameter; throws OptionError naming it, the value and what is allowed. */
 export function checkThreeParameter(owner: string, table: Record<string, Kind>, name: string, value: unknown): void {
   const k = table[name];
-  if (!valid(k, value)) throw new OptionError(owner, name, value, allowed(k));
+  let ok = false;
+  try {
+    ok = valid(k, value);
+  } catch {
+    // a value that throws when looked at (a Proxy, a getter) is refused like any bad one
+  }
+  if (!ok) throw new OptionError(owner, name, value, allowed(k));
 }
 
 /**
@@ -221,7 +229,7 @@ export function checkThreeParameter(owner: string, table: Record<string, Kind>, 
  */
 export function assignThreeParameter(target: Record<string, unknown>, name: string, value: unknown): void {
   const current = target[name];
-  if (current instanceof Color) current.set(value as Color);
+  if (current instanceof Color) current.copy(value instanceof Color ? value : typeof value === 'string' ? parseColorString(value)! : new Color(value as number));
   else if (current instanceof Vector2 || current instanceof Euler) current.copy(value as Vector2 & Euler);
   else target[name] = value;
 }

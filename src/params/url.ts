@@ -1,5 +1,5 @@
 import { Color } from 'three';
-import { OptionError, validateParam, type ParamSpec, type ParamValue, type Schema } from './schema';
+import { hasOwn, OptionError, validateParam, type ParamSpec, type ParamValue, type Schema } from './schema';
 
 /** Text form of one value, for URLs and CLI flags. Textures have none. */
 export function formatParam(spec: ParamSpec, value: unknown): string | undefined {
@@ -66,9 +66,8 @@ export function parseParam(owner: string, name: string, spec: ParamSpec, text: s
         if (item === null || typeof item !== 'object' || Array.isArray(item)) return bad();
         const out: Record<string, ParamValue> = {};
         for (const [k, v] of Object.entries(item as Record<string, unknown>)) {
-          const sub = spec.item[k];
-          if (!sub) throw new OptionError(owner, `${name}[${i}].${k}`, v, `a known key: ${Object.keys(spec.item).join(', ')}`);
-          out[k] = parseParam(owner, `${name}[${i}].${k}`, sub, String(v));
+          if (!hasOwn(spec.item, k)) throw new OptionError(owner, `${name}[${i}].${k}`, v, `a known key: ${Object.keys(spec.item).join(', ')}`);
+          out[k] = parseParam(owner, `${name}[${i}].${k}`, spec.item[k], textOf(v));
         }
         return (validateParam(owner, name, spec, [out]) as Record<string, unknown>[])[0];
       }) as ParamValue;
@@ -76,6 +75,14 @@ export function parseParam(owner: string, name: string, spec: ParamSpec, text: s
     case 'texture':
       return bad();
   }
+}
+
+// A JSON value of a list item as the text its option's parser reads: [0, 0, 1] as '0,0,1' (what
+// formatParam writes is already text). An object is no option's text: '{}' fails its parser.
+function textOf(v: unknown): string {
+  if (typeof v === 'string') return v;
+  if (Array.isArray(v) && v.every((c) => c === null || typeof c !== 'object')) return v.map((c) => String(c)).join(',');
+  return v !== null && typeof v === 'object' ? '{}' : String(v);
 }
 
 function allowedTextForText(spec: ParamSpec): string {
@@ -96,10 +103,10 @@ function allowedTextForText(spec: ParamSpec): string {
 /** Writes every value that differs from the default, so shared URLs stay short. */
 export function writeQuery(schema: Schema, values: Record<string, unknown>, defaults: Record<string, unknown>, into: URLSearchParams, prefix = ''): void {
   for (const [key, spec] of Object.entries(schema)) {
-    if (!(key in values)) continue;
+    if (!hasOwn(values, key)) continue;
     const text = formatParam(spec, values[key]);
     if (text === undefined) continue;
-    const def = key in defaults ? formatParam(spec, defaults[key]) : undefined;
+    const def = hasOwn(defaults, key) ? formatParam(spec, defaults[key]) : undefined;
     if (text === def) into.delete(prefix + key);
     else into.set(prefix + key, text);
   }
@@ -115,10 +122,10 @@ export function readQuery(owner: string, schema: Schema, query: URLSearchParams,
   for (const [key, text] of query) {
     if (!key.startsWith(prefix)) continue;
     const name = key.slice(prefix.length);
-    const spec = schema[name];
-    if (!spec) continue;
+    // Own keys only: '?constructor=1' is not an option, like any unknown key.
+    if (!hasOwn(schema, name)) continue;
     try {
-      values[name] = parseParam(owner, name, spec, text);
+      values[name] = parseParam(owner, name, schema[name], text);
     } catch (e) {
       if (e instanceof OptionError) errors.push(e);
       else throw e;

@@ -79,8 +79,9 @@ export class PatternGroundTruthMaterial extends SchemaMaterial<GroundTruthOption
   declare samples: number;
   declare jitter: boolean;
 
-  constructor(options: GroundTruthOptions = {}) {
-    super('PatternGroundTruthMaterial', GROUND_TRUTH_SCHEMA, options);
+  // null and undefined are no options, as three's materials take them.
+  constructor(options: GroundTruthOptions | null = {}) {
+    super('PatternGroundTruthMaterial', GROUND_TRUTH_SCHEMA, options ?? {});
     registerShadingLabChunks(); // its shader includes the library's chunks
   }
 
