@@ -62,8 +62,9 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
   // Options of ours and three's parameters, each checked; three's `color` is our `diffuse`.
   // Own keys only, looked up as own properties: '__proto__' or 'toString' is an unknown option like any other.
   private splitOptions(options: Record<string, unknown>): { own: Record<string, unknown>; three: Record<string, unknown> } {
-    const own: Record<string, unknown> = {};
-    const three: Record<string, unknown> = {};
+    // No prototype: own['__proto__'] = x must be a key (an unknown option), not a prototype.
+    const own: Record<string, unknown> = Object.create(null);
+    const three: Record<string, unknown> = Object.create(null);
     const entries = ownEntries(this.owner, options);
     for (const [key, value] of entries) {
       if (value === undefined) continue;
