@@ -71,7 +71,7 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
       const alias = this.aliasOf(key);
       if (alias) {
         if (entries.some(([k, v]) => k === alias && v !== undefined)) throw new OptionError(this.owner, key, value, `only one of "${key}" and "${alias}" (the same colour)`);
-        own[alias] = value;
+        own[alias] = validateParam(this.owner, key, this.schema[alias], value); // a bad value is named as it was written
       } else if (!hasOwn(this.schema, key) && hasOwn(this.threeParameters, key)) {
         checkThreeParameter(this.owner, this.threeParameters, key, value);
         three[key] = value;
@@ -103,7 +103,7 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
   /** Validates and applies one option: the path every property setter takes. */
   setParam(name: string, value: unknown): void {
     const option = this.optionName(name, value);
-    this.storeParam(option, validateParam(this.owner, option, this.schema[option], value));
+    this.storeParam(option, validateParam(this.owner, name, this.schema[option], value));
   }
 
   getParam(name: string): ParamValue {
