@@ -196,7 +196,7 @@ describe('fromJSON checks every field it reads', () => {
   it('a TextureMaterial with a displacement map round-trips (three wrote displacementBias, which was read-only)', () => {
     const height = new DataTexture(new Uint8Array(4), 1, 1);
     const map = new Texture();
-    const m = new TextureMaterial({ map, displacementMap: height, displacementScale: 0.5, side: DoubleSide });
+    const m = new TextureMaterial({ map, displacementMap: height, displacementScale: 0.5, side: DoubleSide } as never);
     const back = load(jsonOf(m), { [height.uuid]: height, [map.uuid]: map }) as TextureMaterial;
     expect([back.map, back.displacementMap, back.displacementScale, back.side]).toEqual([map, height, 0.5, DoubleSide]);
   });
