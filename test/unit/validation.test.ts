@@ -7,7 +7,9 @@ import { PatternMaterial } from '../../src/materials/PatternMaterial';
 import { PatternGroundTruthMaterial } from '../../src/materials/pattern/PatternGroundTruthMaterial';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { TextureMaterial } from '../../src/materials/TextureMaterial';
+import { PHONG_MODEL_SCHEMA } from '../../src/params/lighting';
 import { OptionError } from '../../src/params/schema';
+import { readQuery } from '../../src/params/url';
 
 type AnyMaterial = PhongModelMaterial | PatternMaterial | TextureMaterial | PatternGroundTruthMaterial;
 const CLASSES: [string, new (o?: never) => AnyMaterial][] = [
@@ -256,5 +258,30 @@ describe('a texture option must be a THREE.Texture', () => {
     const data = new DataTexture(new Uint8Array(4), 1, 1);
     expect(new PhongModelMaterial({ map: data, normalMap: data }).map).toBe(data);
     expect(new TextureMaterial({ map: new Texture() }).map).toBeInstanceOf(Texture);
+  });
+});
+
+describe('URL text: own keys only, and no TypeError from a list item', () => {
+  it('prototype names in a query are no options (skipped like any unknown key), never read as one', () => {
+    const q = new URLSearchParams('constructor=1&__proto__=2&toString=3&hasOwnProperty=4&valueOf=5&shininess=8');
+    const { values, errors } = readQuery('Lab', PHONG_MODEL_SCHEMA, q);
+    expect(Object.keys(values)).toEqual(['shininess']);
+    expect(errors).toEqual([]);
+    expect(Object.getPrototypeOf(values)).toBe(Object.prototype);
+  });
+  it('a fixed light in JSON text with prototype keys or object values is an error naming the key', () => {
+    const cases: [string, string][] = [
+      ['[{"__proto__": {"type": "point"}}]', 'fixedLights[0].__proto__'],
+      ['[{"constructor": 1}]', 'fixedLights[0].constructor'],
+      ['[{"direction": {"toString": 1}}]', 'fixedLights[0].direction'],
+      ['[{"intensity": {"valueOf": 1}}]', 'fixedLights[0].intensity'],
+    ];
+    for (const [text, option] of cases) {
+      const { errors } = readQuery('Lab', PHONG_MODEL_SCHEMA, new URLSearchParams({ fixedLights: text }));
+      expect(errors.map((e) => e.option)).toEqual([option]);
+    }
+    // the array form of a vector still reads
+    const { values } = readQuery('Lab', PHONG_MODEL_SCHEMA, new URLSearchParams({ fixedLights: '[{"direction": [0, 1, 0]}]' }));
+    expect((values.fixedLights as { direction: { y: number } }[])[0].direction.y).toBe(1);
   });
 });
