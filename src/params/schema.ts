@@ -106,7 +106,13 @@ export function hasOwn(object: object, key: string): boolean {
  */
 export function optionsArgument(owner: string, options: unknown): Record<string, unknown> {
   if (options === null || options === undefined) return {};
-  if (typeof options !== 'object' || Array.isArray(options)) throw new OptionError(owner, '(options)', options, 'an object of options, or null or undefined');
+  let array = true;
+  try {
+    array = Array.isArray(options); // throws for a revoked Proxy
+  } catch {
+    // refused below, like an array
+  }
+  if (typeof options !== 'object' || array) throw new OptionError(owner, '(options)', options, 'an object of options, or null or undefined');
   return options as Record<string, unknown>;
 }
 

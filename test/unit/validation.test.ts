@@ -105,6 +105,14 @@ describe('cyclic and huge values get an error naming the option, in one short li
     const e = optionError(() => new PhongModelMaterial({ [key]: 1 } as never), key);
     expect(e.message.length).toBeLessThan(700);
   });
+  it('an options object whose keys cannot be read (a Proxy) is an error naming the options', () => {
+    const revoked = Proxy.revocable({}, {});
+    revoked.revoke();
+    const throwing = new Proxy({}, { ownKeys: () => { throw new TypeError('keys'); } });
+    for (const options of [revoked.proxy, throwing]) {
+      for (const [, cls] of CLASSES) optionError(() => new cls(options as never), '(options)');
+    }
+  });
   it('a getter that throws is an error naming its option', () => {
     const options = Object.defineProperty({}, 'shininess', { enumerable: true, get: () => { throw new RangeError('no'); } });
     expect(optionError(() => new PhongModelMaterial(options as never), 'shininess').message).toContain('got a value that cannot be read');
