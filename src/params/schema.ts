@@ -102,7 +102,7 @@ export function hasOwn(object: object, key: string): boolean {
 
 /**
  * The options argument of a constructor or setOptions: null and undefined are no options,
- * as three's materials take them (Material.setValues); anything but a plain object is refused.
+ * as three's materials take them (Material.setValues); a number, a string, an array is refused.
  */
 export function optionsArgument(owner: string, options: unknown): Record<string, unknown> {
   if (options === null || options === undefined) return {};
@@ -125,7 +125,7 @@ export function ownEntries(owner: string, options: object, prefix = ''): [string
   try {
     keys = Object.keys(options);
   } catch {
-    throw new OptionError(owner, prefix || '(options)', UNREADABLE, 'an object whose keys can be listed');
+    throw new OptionError(owner, prefix ? prefix.replace(/\.$/, '') : '(options)', UNREADABLE, 'an object whose keys can be listed');
   }
   return keys.map((key) => {
     try {

@@ -28,6 +28,7 @@ const FUZZED_KINDS = ['number', 'numberOrNull', 'boolean', 'string', 'stringOrNu
 const SEED = 0x5eed;
 const OPTION_CASES = 200;
 const SETTER_CASES = 200;
+const SETTER_SEED = 0x5e77e7;
 
 let before = '';
 beforeAll(() => {
@@ -91,12 +92,12 @@ describe('options fuzz: every class takes good options and names bad ones', () =
 
 describe('setter fuzz: property assignment and setParam validate like the constructor', () => {
   for (const [type, cls] of CLASSES) {
-    it(`${type} setter fuzz (seed 0x5eed, ${SETTER_CASES} cases)`, () => {
-      const rng = new Rng(SEED ^ 0x5e77e7);
+    it(`${type} setter fuzz (seed 0x5e77e7, ${SETTER_CASES} cases)`, () => {
+      const rng = new Rng(SETTER_SEED);
       const m = new cls();
       const names = Object.keys(m.schema);
       for (let i = 0; i < SETTER_CASES; i++) {
-        const label = `${type} seed 0x5eed setter case ${i}`;
+        const label = `${type} seed 0x5e77e7 setter case ${i}`;
         const text = jsonText(m);
         if (rng.chance(0.15)) {
           // an unknown name through setParam (a property of that name is not ours to check)
