@@ -15,6 +15,8 @@ export { toPhongModel, convertToPhongModel, type ToPhongModelOptions } from './m
 
 // The schemas: every option's type, default, range and doc, as data (e.g. to build a GUI)
 export { LIGHTING_SCHEMA, PHONG_MODEL_SCHEMA, FIXED_LIGHT_SCHEMA, INLINE_LIGHTS, CLUSTER_THRESHOLD, SHADOW_BUDGET } from './params/lighting';
+export { LIGHT_COUNT_RAMP } from './materials/lighting/lightCountView';
+export { lightPackCount } from './materials/lighting/packPool';
 export { PATTERN_SCHEMA, GROUND_TRUTH_SCHEMA } from './params/pattern';
 export { TEXTURE_SCHEMA, TEXTURE_SAMPLER_SCHEMA } from './params/texture';
 export { OptionError, type Schema, type ParamSpec, type ParamValue } from './params/schema';

@@ -14,7 +14,9 @@ const VALUES = [
   'toPhongModel', 'convertToPhongModel',
   // schemas, limits, errors
   'LIGHTING_SCHEMA', 'PHONG_MODEL_SCHEMA', 'FIXED_LIGHT_SCHEMA', 'PATTERN_SCHEMA', 'GROUND_TRUTH_SCHEMA', 'TEXTURE_SCHEMA', 'TEXTURE_SAMPLER_SCHEMA',
-  'MAX_LIGHTS', 'SHADOW_BUDGET', 'OptionError',
+  'INLINE_LIGHTS', 'CLUSTER_THRESHOLD', 'SHADOW_BUDGET', 'OptionError',
+  // lights: the light-count view's colours, the light packs a renderer holds
+  'LIGHT_COUNT_RAMP', 'lightPackCount',
   // GLSL
   'LIGHTING_GLSL', 'LIGHTING_SOURCES', 'PATTERN_GLSL', 'PATTERN_SOURCES', 'AA_GLSL', 'AA_SOURCES', 'GROUND_TRUTH_GLSL', 'PATTERN_COVERAGE_GLSL', 'TEXTURE_GLSL', 'TEXTURE_SOURCES',
   'registerShadingLabChunks', 'expandShadingLabChunks',
