@@ -31,7 +31,7 @@ import {
 } from 'three';
 import { createCamera, createGeometry, createTextures } from '../../../../src/lab/pages/exercises/scene';
 import type { ExerciseView, GeometryName, TextureName } from '../../../../src/lab/pages/exercises/types';
-import { watchShaderErrors } from '../../../../src/lab/core/glslErrors';
+import { watchShaderErrors, withLineNumbers } from '../../../../src/lab/core/glslErrors';
 import { renderer, toBase64, type EncodedPixels } from '../../../../tools/page/gl';
 
 type Triple = [number, number, number];
@@ -136,7 +136,8 @@ function drawShaders(ex: FileExercise, code: Shaders, target: WebGLRenderTarget)
   const own: Record<string, IUniform> = { time: { value: 0 } };
   for (const k of Object.keys(ex.views[0].uniforms)) own[k] = { value: null };
   const uniforms = ex.lights ? { ...UniformsUtils.clone(UniformsLib.lights), ...own } : own;
-  const material = new ShaderMaterial({ vertexShader: code.vertex, fragmentShader: code.fragment, uniforms, lights: ex.lights === true, side: ex.doubleSided ? DoubleSide : FrontSide });
+  // numbered as the Exercises page numbers the student's code, so the files compile as they will there
+  const material = new ShaderMaterial({ vertexShader: withLineNumbers(code.vertex), fragmentShader: withLineNumbers(code.fragment), uniforms, lights: ex.lights === true, side: ex.doubleSided ? DoubleSide : FrontSide });
   let log: string | null = null;
   const stop = watchShaderErrors(r, (f) => (log ??= `${f.stage}: ${f.log}`));
   try {
