@@ -9,13 +9,7 @@ import {
   DirectionalLight,
   DoubleSide,
   FrontSide,
-  LinearMipmapLinearFilter,
-  LinearMipmapNearestFilter,
-  LinearFilter,
   Mesh,
-  NearestFilter,
-  NearestMipmapLinearFilter,
-  NearestMipmapNearestFilter,
   PointLight,
   Scene,
   ShaderMaterial,
@@ -26,7 +20,6 @@ import {
   WebGLRenderTarget,
   type BufferGeometry,
   type IUniform,
-  type MinificationTextureFilter,
   type Texture,
 } from 'three';
 import { createCamera, createGeometry, createTextures } from '../../../../src/lab/pages/exercises/scene';
@@ -35,7 +28,7 @@ import { watchShaderErrors, withLineNumbers } from '../../../../src/lab/core/gls
 import { renderer, toBase64, type EncodedPixels } from '../../../../tools/page/gl';
 
 type Triple = [number, number, number];
-type TextureValue = { texture: TextureName; minFilter?: string };
+type TextureValue = { texture: TextureName };
 type Value = number | Triple | TextureValue;
 type SceneLight = { type: 'ambient'; color: Triple } | { type: 'directional' | 'point'; color: Triple; position: Triple };
 
@@ -61,35 +54,13 @@ export interface Shaders {
 export type DrawResult = { ok: true; views: EncodedPixels[] } | { ok: false; log: string };
 
 const SIZE = 128;
-const MIN_FILTERS: Record<string, MinificationTextureFilter> = {
-  Nearest: NearestFilter,
-  Linear: LinearFilter,
-  NearestMipmapNearest: NearestMipmapNearestFilter,
-  NearestMipmapLinear: NearestMipmapLinearFilter,
-  LinearMipmapNearest: LinearMipmapNearestFilter,
-  LinearMipmapLinear: LinearMipmapLinearFilter,
-};
-
 let textures: Record<TextureName, Texture> | null = null;
-const filtered = new Map<string, Texture>();
 const geometries = new Map<string, BufferGeometry>();
 
-/** A texture by name, with the view's minification filter where it names one (a clone sharing the image). */
 function texture(v: TextureValue): Texture {
   textures ??= createTextures();
-  const base = textures[v.texture];
-  if (!base) throw new Error(`unknown texture "${v.texture}"`);
-  if (!v.minFilter) return base;
-  const filter = MIN_FILTERS[v.minFilter];
-  if (filter === undefined) throw new Error(`unknown minFilter "${v.minFilter}" (allowed: ${Object.keys(MIN_FILTERS).join(', ')})`);
-  const key = `${v.texture}/${v.minFilter}`;
-  let t = filtered.get(key);
-  if (!t) {
-    t = base.clone();
-    t.minFilter = filter;
-    t.needsUpdate = true;
-    filtered.set(key, t);
-  }
+  const t = textures[v.texture];
+  if (!t) throw new Error(`unknown texture "${v.texture}"`);
   return t;
 }
 
@@ -98,7 +69,7 @@ function geometry(name: string): BufferGeometry {
   let g = geometries.get(name);
   if (!g) {
     if (name === 'sphere') g = new SphereGeometry(1, 48, 32);
-    else if (name === 'box') g = new BoxGeometry(1.4, 1.4, 1.4);
+    else if (name === 'box') g = new BoxGeometry(1.3, 1.3, 1.3);
     else g = createGeometry(name as GeometryName);
     geometries.set(name, g);
   }
