@@ -7,7 +7,8 @@
 //      map, normalMap, side, transparent, alphaTest, emissive and emissiveMap.
 //   2. MeshPhongMaterial(phongParametersOf(m)) and toPhongModel(m) (brdf 'three') draw the same
 //      picture of each model.
-//   3. The converted model draws, with no WebGL error.
+//   3. The converted model draws, with no WebGL error, and as bright as three's
+//      MeshStandardMaterial draws it (mean luminance within 15%).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
 import { formatStats, OVER24, P99, pixelStats } from './lighting/pixelStats';
@@ -24,6 +25,9 @@ const pageErrors: string[] = [];
 beforeAll(async () => {
   h = await openHarness();
   h.page.on('console', (msg) => {
+    // Chromium asks for /favicon.ico on its own and logs the server's 404 as an error; on a
+    // loaded machine that can land after the page is open. Not the page's doing.
+    if (msg.type() === 'error' && msg.location().url.endsWith('/favicon.ico')) return;
     if (msg.type() === 'error') consoleErrors.push(msg.text());
     else if (msg.type() === 'warning') consoleWarnings.push(msg.text());
   });
@@ -189,6 +193,24 @@ function meanLevel(p: Pixels, mask: boolean[]): number {
   return count ? sum / count : 0;
 }
 
+/** sRGB-encoded 0..255 to linear 0..1 (IEC 61966-2-1), written here rather than taken from three. */
+function linear(v: number): number {
+  const c = v / 255;
+  return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4;
+}
+
+/** Mean relative luminance (Rec. 709 weights on linear RGB) over the pixels that are not background. */
+function meanLuminance(p: Pixels, mask: boolean[]): number {
+  let sum = 0;
+  let count = 0;
+  mask.forEach((isBackground, k) => {
+    if (isBackground) return;
+    sum += 0.2126 * linear(p.data[k * 4]) + 0.7152 * linear(p.data[k * 4 + 1]) + 0.0722 * linear(p.data[k * 4 + 2]);
+    count++;
+  });
+  return count ? sum / count : 0;
+}
+
 function distinctColours(p: Pixels, mask: boolean[]): number {
   const seen = new Set<number>();
   mask.forEach((isBackground, k) => void (!isBackground && seen.add((p.data[k * 4] << 16) | (p.data[k * 4 + 1] << 8) | p.data[k * 4 + 2])));
@@ -197,7 +219,7 @@ function distinctColours(p: Pixels, mask: boolean[]): number {
 
 describe('the converted models render', () => {
   for (const model of MODELS) {
-    it(`${model}: convertToPhongModel, then a frame with no WebGL error, the model's silhouette filled`, async () => {
+    it(`${model}: convertToPhongModel, then a frame with no WebGL error, the model's silhouette filled, the mean luminance within 15% of the loaded one`, async () => {
       const out = await h.call<Rendered>('convertModelsRender', { model });
       const original = decodePixels(out.original);
       const converted = decodePixels(out.converted);
@@ -209,8 +231,10 @@ describe('the converted models render', () => {
       const silhouetteMismatch = after.filter((b, k) => b !== before[k]).length / n;
       const colours = distinctColours(converted, after);
       const vsStandard = pixelStats(original, converted, { clear: out.background });
+      const luminance = { original: meanLuminance(original, before), converted: meanLuminance(converted, after) };
+      const ratio = luminance.converted / luminance.original;
       console.log(
-        `[convert.models] render ${model}: ${out.count} material(s) converted to ${JSON.stringify(out.types)}; coverage ${(coverage * 100).toFixed(1)}% (as loaded ${(coverageBefore * 100).toFixed(1)}%), silhouette mismatch ${(silhouetteMismatch * 100).toFixed(3)}%, ${colours} distinct colours, ${out.programs} programs; against the picture as loaded (${out.drawnWith.original.join(', ')}; not asserted): ${formatStats(vsStandard)}, mean level ${meanLevel(converted, after).toFixed(1)}/255 converted vs ${meanLevel(original, before).toFixed(1)}/255 as loaded`,
+        `[convert.models] render ${model}: ${out.count} material(s) converted to ${JSON.stringify(out.types)}; coverage ${(coverage * 100).toFixed(1)}% (as loaded ${(coverageBefore * 100).toFixed(1)}%), silhouette mismatch ${(silhouetteMismatch * 100).toFixed(3)}%, ${colours} distinct colours, ${out.programs} programs; against the picture as loaded (${out.drawnWith.original.join(', ')}; per pixel, not asserted): ${formatStats(vsStandard)}, mean level ${meanLevel(converted, after).toFixed(1)}/255 converted vs ${meanLevel(original, before).toFixed(1)}/255 as loaded; mean luminance (linear) ${luminance.converted.toFixed(4)} converted vs ${luminance.original.toFixed(4)} as loaded, ratio ${ratio.toFixed(3)}`,
       );
       expect(out.errors, `${model}: WebGL errors`).toEqual([]);
       expect(out.count).toBe(out.types.length);
@@ -223,6 +247,12 @@ describe('the converted models render', () => {
       expect(silhouetteMismatch, `${model}: silhouette mismatch`).toBeLessThanOrEqual(0.001);
       // Shaded, not a flat fill.
       expect(colours, `${model}: distinct colours`).toBeGreaterThan(16);
+      // As bright as three draws it: mean luminance within 15% of MeshStandardMaterial's under
+      // the same lights. Measured (converted / as loaded, linear): pmndrs 1.035, bunny 1.061,
+      // suzi 1.081, pmndrsDressed 1.037. Before the highlight's energy factor (specular =
+      // F0 alone): 1.034, 1.039, 0.324 (suzi, a rough white metal, a third as bright), 1.032.
+      expect(ratio, `${model}: mean luminance converted / as loaded`).toBeGreaterThanOrEqual(0.85);
+      expect(ratio, `${model}: mean luminance converted / as loaded`).toBeLessThanOrEqual(1.15);
       expectQuietPage();
     });
   }

@@ -2,14 +2,15 @@ import {
   AddOperation, BackSide, BoxGeometry, Color, CustomBlending, DataTexture, DoubleSide, DstAlphaFactor,
   Euler, FrontSide, GreaterDepth, Group, LessEqualDepth, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshNormalMaterial,
   MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial, MixOperation, ObjectSpaceNormalMap,
-  Plane, Points, PointsMaterial, ReverseSubtractEquation, RGBAFormat, ShaderMaterial, Texture, UnsignedByteType, Vector2,
+  Plane, Points, PointsMaterial, ReverseSubtractEquation, RGBAFormat, Scene, ShaderMaterial, Texture, UnsignedByteType, Vector2,
   Vector3, type Material,
 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { phongParametersOf, SUPPORTED_MATERIAL_TYPES, UNREADABLE_MAP_MEAN } from '../../src/materials/convert/phongParameters';
+import { dfgMean, environmentReflectance } from '../../src/materials/convert/environmentReflectance';
 import {
-  DIELECTRIC_F0, dielectricF0, diffuseFromMetalness, MAX_SHININESS, MIN_SHININESS, roughnessToPhong,
+  DIELECTRIC_F0, dielectricF0, diffuseFromMetalness, highlightEnergy, MAX_SHININESS, MIN_SHININESS, roughnessToPhong,
   shininessFromRoughness, specularFromMetalness,
 } from '../../src/materials/convert/roughnessToPhong';
 import { convertToPhongModel, toPhongModel } from '../../src/materials/convert/toPhongModel';
@@ -180,12 +181,16 @@ describe('phongParametersOf: each type', () => {
     expect(p).not.toHaveProperty('lightMap');
   });
 
-  it('MeshStandardMaterial: the maps, and roughness 0.5 / metalness 0 as shininess 30, specular 0.04 grey, the colour', () => {
+  // highlightEnergy at the shininess the cases below land on: 2(s + 4)/(s + 2).
+  const E30 = (2 * 34) / 32; // roughness 0.5
+  const E1 = (2 * 5) / 3; // roughness ≥ 0.904 (shininess clamped to 1)
+
+  it('MeshStandardMaterial: the maps, and roughness 0.5 / metalness 0 as shininess 30, specular 0.04 grey × its energy, the colour', () => {
     const { m, maps } = withSurface(new MeshStandardMaterial({ roughness: 0.5, metalness: 0 }));
     const p = phongParametersOf(m);
     expectSurface(p, m, maps);
     expect(p.shininess).toBeCloseTo(30, 9); // α = 0.25, 2/0.0625 − 2
-    expectColor(p.specular, 0.04, 0.04, 0.04);
+    expectColor(p.specular, 0.04 * E30, 0.04 * E30, 0.04 * E30); // 0.085
     expectColor(p.color, 0.5, 0.25, 0.125);
     expect(p.color).not.toBe(m.color);
     expect(p.flatShading).toBe(true);
@@ -194,11 +199,11 @@ describe('phongParametersOf: each type', () => {
 
   it('MeshStandardMaterial: a metal’s highlight has its colour and it has no diffuse; half metal is half way', () => {
     const metal = phongParametersOf(new MeshStandardMaterial({ color: new Color(1, 0.5, 0.25), metalness: 1, roughness: 1 }));
-    expectColor(metal.specular, 1, 0.5, 0.25);
+    expectColor(metal.specular, E1, 0.5 * E1, 0.25 * E1);
     expectColor(metal.color, 0, 0, 0);
     expect(metal.shininess).toBe(1);
-    const half = phongParametersOf(new MeshStandardMaterial({ color: new Color(1, 0.5, 0.25), metalness: 0.5 }));
-    expectColor(half.specular, 0.52, 0.27, 0.145); // 0.04 + (c − 0.04)/2
+    const half = phongParametersOf(new MeshStandardMaterial({ color: new Color(1, 0.5, 0.25), metalness: 0.5 })); // roughness 1
+    expectColor(half.specular, 0.52 * E1, 0.27 * E1, 0.145 * E1); // 0.04 + (c − 0.04)/2
     expectColor(half.color, 0.5, 0.25, 0.125);
   });
 
@@ -207,7 +212,7 @@ describe('phongParametersOf: each type', () => {
     const orm = new DataTexture(new Uint8Array([9, 255, 255, 255, 9, 0, 0, 255]), 2, 1, RGBAFormat, UnsignedByteType);
     const p = phongParametersOf(new MeshStandardMaterial({ color: new Color(1, 0.5, 0.25), roughness: 1, metalness: 1, roughnessMap: orm, metalnessMap: orm }));
     expect(p.shininess).toBeCloseTo(30, 9);
-    expectColor(p.specular, 0.52, 0.27, 0.145);
+    expectColor(p.specular, 0.52 * E30, 0.27 * E30, 0.145 * E30);
     expectColor(p.color, 0.5, 0.25, 0.125);
   });
 
@@ -218,26 +223,36 @@ describe('phongParametersOf: each type', () => {
     expectColor(p.color, 0.5, 0.5, 0.5);
   });
 
-  it('MeshStandardMaterial: an envMap is added, weighted by F0 (mixed to 1 by metalness) × envMapIntensity', () => {
+  it('MeshStandardMaterial: its envMap is added, weighted by environmentReflectance(roughness, F0) × envMapIntensity', () => {
     const envMap = tex();
-    const dielectric = phongParametersOf(new MeshStandardMaterial({ envMap, envMapIntensity: 2, metalness: 0 }));
+    const rotation = new Euler(0, 1, 0);
+    const dielectric = phongParametersOf(new MeshStandardMaterial({ envMap, envMapIntensity: 2, envMapRotation: rotation, metalness: 0, roughness: 0.5 }));
     expect(dielectric.envMap).toBe(envMap);
     expect(dielectric.combine).toBe(AddOperation);
-    expect(dielectric.reflectivity).toBeCloseTo(0.08, 9);
-    const halfMetal = phongParametersOf(new MeshStandardMaterial({ envMap, metalness: 0.5 }));
-    expect(halfMetal.reflectivity).toBeCloseTo(0.52, 9);
+    expect(dielectric.envMapRotation).toEqual(rotation);
+    expect(dielectric.envMapRotation).not.toBe(rotation);
+    expect(dielectric.reflectivity).toBeCloseTo(2 * environmentReflectance(0.5, new Color(0.04, 0.04, 0.04)), 9);
+    expect(dielectric.reflectivity).toBeGreaterThan(2 * 0.04); // the Fresnel rim adds to F0
+    expect(dielectric.reflectivity).toBeLessThan(2 * 0.08);
+    const whiteMetal = phongParametersOf(new MeshStandardMaterial({ envMap, metalness: 1, roughness: 0.5 }));
+    expect(whiteMetal.reflectivity).toBeCloseTo(1, 9); // all of it
+    const halfMetal = phongParametersOf(new MeshStandardMaterial({ envMap, metalness: 0.5, roughness: 0.5 }));
+    // F0 = 0.52: between the dielectric's and the white metal's (0.50: a lobe this rough loses
+    // more than its grazing Fresnel adds).
+    expect(halfMetal.reflectivity).toBeGreaterThan(0.45);
+    expect(halfMetal.reflectivity).toBeLessThan(0.55);
   });
 
   it('MeshPhysicalMaterial: as Standard, with F0 from ior, specularColor and specularIntensity', () => {
     const { m, maps } = withSurface(new MeshPhysicalMaterial({ roughness: 0.5, metalness: 0, clearcoat: 1, sheen: 1, transmission: 0.5 }));
     const p = phongParametersOf(m);
     expectSurface(p, m, maps);
-    expectColor(p.specular, 0.04, 0.04, 0.04); // ior 1.5
+    expectColor(p.specular, 0.04 * E30, 0.04 * E30, 0.04 * E30); // ior 1.5
     for (const key of ['clearcoat', 'sheen', 'transmission', 'ior', 'specularColor']) expect(p).not.toHaveProperty(key);
-    const ior2 = phongParametersOf(new MeshPhysicalMaterial({ ior: 2, metalness: 0 }));
-    expectColor(ior2.specular, 1 / 9, 1 / 9, 1 / 9); // ((2 − 1)/(2 + 1))²
-    const tinted = phongParametersOf(new MeshPhysicalMaterial({ specularColor: new Color(1, 0.5, 0), specularIntensity: 0.5, metalness: 0 }));
-    expectColor(tinted.specular, 0.02, 0.01, 0);
+    const ior2 = phongParametersOf(new MeshPhysicalMaterial({ ior: 2, metalness: 0, roughness: 0.5 }));
+    expectColor(ior2.specular, E30 / 9, E30 / 9, E30 / 9); // ((2 − 1)/(2 + 1))²
+    const tinted = phongParametersOf(new MeshPhysicalMaterial({ specularColor: new Color(1, 0.5, 0), specularIntensity: 0.5, metalness: 0, roughness: 0.5 }));
+    expectColor(tinted.specular, 0.02 * E30, 0.01 * E30, 0);
   });
 
   it.each([
@@ -304,11 +319,226 @@ describe('roughnessToPhong', () => {
     expectColor(dielectricF0(100, new Color(100, 100, 100), 0.5), 0.5, 0.5, 0.5); // 0.96·100 clamped to 1
   });
 
-  it('roughnessToPhong bundles the three', () => {
+  it('roughnessToPhong bundles them: specular is the reflectance × highlightEnergy(shininess)', () => {
     const r = roughnessToPhong(0.5, 1, new Color(0.2, 0.4, 0.6));
     expect(r.shininess).toBeCloseTo(30, 9);
-    expectColor(r.specular, 0.2, 0.4, 0.6);
+    expectColor(r.reflectance, 0.2, 0.4, 0.6);
+    expectColor(r.specular, 0.2 * 2.125, 0.4 * 2.125, 0.6 * 2.125);
     expectColor(r.diffuse, 0, 0, 0);
+  });
+});
+
+// ---- the highlight's amount and the environment's, against numerical integrals of three's BRDFs ----
+
+/**
+ * Numerical oracles, written from three's shader formulas (bsdfs.glsl.js and
+ * lights_physical_pars_fragment.glsl.js), sharing no code with the converter: the albedo of a
+ * BRDF for the view at cos θ = nv, integrated over the light's hemisphere on a
+ * (cos θ, φ) grid, then averaged over views with weight 2·nv (as a sphere shows them).
+ */
+type Brdf = (nl: number, nv: number, nh: number, vh: number) => number;
+function albedoAt(nv: number, brdf: Brdf, n: number): number {
+  const vx = Math.sqrt(1 - nv * nv);
+  let sum = 0;
+  for (let i = 0; i < n; i++) {
+    const nl = (i + 0.5) / n;
+    const sl = Math.sqrt(1 - nl * nl);
+    for (let j = 0; j < 2 * n; j++) {
+      const phi = ((j + 0.5) / (2 * n)) * 2 * Math.PI;
+      const [hx, hy, hz] = [sl * Math.cos(phi) + vx, sl * Math.sin(phi), nl + nv];
+      const len = Math.hypot(hx, hy, hz);
+      sum += brdf(nl, nv, hz / len, (vx * hx + nv * hz) / len) * nl;
+    }
+  }
+  return (sum * Math.PI) / (n * n); // d(cos θ) dφ = (1/n)(π/n)
+}
+function sphereMean(albedo: (nv: number) => number, views: number): number {
+  let sum = 0;
+  for (let k = 0; k < views; k++) {
+    const nv = (k + 0.5) / views;
+    sum += (albedo(nv) * 2 * nv) / views;
+  }
+  return sum;
+}
+const schlick = (f0: number, vh: number) => f0 + (1 - f0) * (1 - vh) ** 5;
+/** three's BRDF_BlinnPhong: F · ¼ · (s/2 + 1)/π · (n·h)^s. */
+const blinnPhong = (s: number, f0: number): Brdf => (_nl, _nv, nh, vh) => schlick(f0, vh) * 0.25 * ((s / 2 + 1) / Math.PI) * nh ** s;
+/** three's BRDF_GGX: F · V_GGX_SmithCorrelated · D_GGX, α = roughness². */
+const ggx = (roughness: number, f0: number): Brdf => (nl, nv, nh, vh) => {
+  const a2 = roughness ** 4;
+  const v = 0.5 / (nl * Math.sqrt(a2 + (1 - a2) * nv * nv) + nv * Math.sqrt(a2 + (1 - a2) * nl * nl));
+  const d = a2 / (Math.PI * (nh * nh * (a2 - 1) + 1) ** 2);
+  return schlick(f0, vh) * v * d;
+};
+
+describe('highlightEnergy: how much brighter three’s GGX is than its Blinn-Phong', () => {
+  it('2(s + 4)/(s + 2), at points worked by hand', () => {
+    expect(highlightEnergy(0)).toBe(4);
+    expect(highlightEnergy(1)).toBeCloseTo(10 / 3, 12);
+    expect(highlightEnergy(30)).toBeCloseTo(2.125, 12);
+    expect(highlightEnergy(1000)).toBeCloseTo(2008 / 1002, 12);
+    expect(highlightEnergy(-5)).toBe(4); // clamped to s = 0
+  });
+
+  it.each([1, 6, 30])('is the inverse of the white Blinn-Phong lobe’s mean albedo at s = %d (numerical integral)', (s) => {
+    const mean = sphereMean((nv) => albedoAt(nv, blinnPhong(s, 1), 80), 32);
+    expect(mean * highlightEnergy(s)).toBeCloseTo(1, 2);
+    expect(Math.abs(mean * highlightEnergy(s) - 1)).toBeLessThan(0.003);
+  });
+
+  it('so a white metal, once converted, reflects what three’s compensated GGX does: all of it, at every roughness', () => {
+    for (const roughness of [0.3, 0.6, 1]) {
+      const { shininess, specular } = roughnessToPhong(roughness, 1, new Color(1, 1, 1));
+      // Phong with Schlick F from the scaled specular colour (F = c_s + (1 − c_s)(1 − v·h)⁵, as three writes it).
+      const phong = sphereMean((nv) => albedoAt(nv, blinnPhong(shininess, specular.r), 60), 24);
+      // three's multiple-scattering compensation makes a white metal's direct light all of it (1 / Ess × Ess).
+      expect(phong, `roughness ${roughness}`).toBeGreaterThan(0.9);
+      expect(phong, `roughness ${roughness}`).toBeLessThan(1.05);
+    }
+  });
+});
+
+describe('environmentReflectance: the environment MeshStandardMaterial reflects, as one number', () => {
+  it('a white metal reflects all of it, at every roughness (multiple scattering included)', () => {
+    for (const r of [0, 0.25, 0.5, 0.75, 1]) expect(environmentReflectance(r, new Color(1, 1, 1))).toBeCloseTo(1, 9);
+  });
+
+  // The grid integral needs a lobe wider than its cells: roughness 0.4 and up.
+  it.each([0.4, 0.5, 0.75, 1])('a 0.04 dielectric at roughness %s: within 0.005 of the GGX integral (with three’s compensation)', (r) => {
+    const white = (nv: number) => albedoAt(nv, ggx(r, 1), 60);
+    const oracle = sphereMean((nv) => albedoAt(nv, ggx(r, 0.04), 60) * (1 + 0.04 * (1 / white(nv) - 1)), 24);
+    const value = environmentReflectance(r, new Color(0.04, 0.04, 0.04));
+    expect(Math.abs(value - oracle), `${value} vs ${oracle}`).toBeLessThan(0.005);
+  });
+
+  it.each([0.4, 0.6, 0.75, 1])('the (A, B) table at roughness %s: within 0.003 of the GGX integrals', (r) => {
+    const [a, b] = dfgMean(r);
+    const b0 = sphereMean((nv) => albedoAt(nv, ggx(r, 0), 60), 24); // F0 = 0: the bias B
+    const a1 = sphereMean((nv) => albedoAt(nv, ggx(r, 1), 60), 24) - b0; // F0 = 1: A + B
+    expect(Math.abs(a - a1), `A ${a} vs ${a1}`).toBeLessThan(0.003);
+    expect(Math.abs(b - b0), `B ${b} vs ${b0}`).toBeLessThan(0.003);
+  });
+
+  it('the mirror’s (A, B), by hand: B = ∫ 2μ(1 − μ)⁵ dμ = 1/21', () => {
+    const [a, b] = dfgMean(0);
+    expect(b).toBeCloseTo(1 / 21, 4);
+    expect(a).toBeCloseTo(20 / 21, 4);
+  });
+
+  it('a dielectric reflects less the rougher it is (roughness dims the Fresnel rim); a tint counts by its luminance', () => {
+    let last = Infinity;
+    for (let i = 0; i <= 10; i++) {
+      const value = environmentReflectance(i / 10, new Color(0.04, 0.04, 0.04));
+      expect(value).toBeLessThan(last);
+      expect(value).toBeGreaterThan(0.01);
+      last = value;
+    }
+    const red = environmentReflectance(0.5, new Color(1, 0, 0));
+    const green = environmentReflectance(0.5, new Color(0, 1, 0));
+    expect(green).toBeGreaterThan(red); // Rec. 709: green weighs most
+    expect(environmentReflectance(0.5, new Color(0.5, 0.5, 0.5))).toBeLessThan(1);
+  });
+});
+
+describe('the metallic-roughness mapping (the lecture’s alternative workflow)', () => {
+  const orange = new Color(1, 0.5, 0.1);
+  const convert = (metalness: number, roughness: number) => phongParametersOf(new MeshStandardMaterial({ color: orange, metalness, roughness }));
+  const E = (roughness: number) => highlightEnergy(shininessFromRoughness(roughness));
+
+  it('plastic: its colour as diffuse, a white highlight at 0.04 × the energy factor', () => {
+    const p = convert(0, 0.5);
+    expectColor(p.color, 1, 0.5, 0.1);
+    expectColor(p.specular, 0.04 * E(0.5), 0.04 * E(0.5), 0.04 * E(0.5));
+  });
+
+  it('metal: no diffuse, a highlight of its own colour', () => {
+    const p = convert(1, 0.5);
+    expectColor(p.color, 0, 0, 0);
+    expectColor(p.specular, E(0.5), 0.5 * E(0.5), 0.1 * E(0.5));
+  });
+
+  it('half metal: half the diffuse, a highlight half way from white 0.04 to the colour', () => {
+    const p = convert(0.5, 0.5);
+    expectColor(p.color, 0.5, 0.25, 0.05);
+    expectColor(p.specular, 0.52 * E(0.5), 0.27 * E(0.5), 0.07 * E(0.5));
+  });
+
+  it('rough against smooth: the rough highlight is wider (lower shininess) and scaled up more, the same colour', () => {
+    const smooth = convert(1, 0.3);
+    const rough = convert(1, 0.95);
+    expect(smooth.shininess).toBeCloseTo(2 / 0.3 ** 4 - 2, 9); // 244.9
+    expect(rough.shininess).toBe(1);
+    expect(E(0.3)).toBeCloseTo(2 * (2 / 0.3 ** 4 + 2) / (2 / 0.3 ** 4), 9); // ≈ 2.016
+    expect(E(0.95)).toBeCloseTo(10 / 3, 12);
+    const ratio = (p: Params) => (p.specular as Color).r / (p.specular as Color).g;
+    expect(ratio(smooth)).toBeCloseTo(2, 9); // the colour's own hue, whatever the roughness
+    expect(ratio(rough)).toBeCloseTo(2, 9);
+    expect((rough.specular as Color).r).toBeGreaterThan((smooth.specular as Color).r);
+  });
+});
+
+// ---- the scene's environment ----
+
+describe('scene.environment, as the converter receives it', () => {
+  const environmentTexture = () => new Texture();
+  function sceneWith(material: Material, environment: Texture | null) {
+    const scene = new Scene();
+    scene.environment = environment;
+    scene.environmentIntensity = 0.5;
+    scene.environmentRotation.set(0, 2, 0);
+    scene.add(new Mesh(new BoxGeometry(), material));
+    return scene;
+  }
+  const convertedOf = (scene: Scene) => (scene.children[0] as Mesh).material as PhongModelMaterial & Params;
+
+  it('a metal reflects it: it becomes the envMap, added, × environmentIntensity, with the scene’s rotation', () => {
+    const environment = environmentTexture();
+    const scene = sceneWith(new MeshStandardMaterial({ metalness: 1, roughness: 0.5 }), environment);
+    convertToPhongModel(scene);
+    const m = convertedOf(scene);
+    expect(m.envMap).toBe(environment);
+    expect(m.combine).toBe(AddOperation);
+    expect(m.reflectivity).toBeCloseTo(0.5, 9); // all of it × 0.5
+    expect(m.envMapRotation.y).toBe(2);
+    expect(m.envMapRotation).not.toBe(scene.environmentRotation);
+  });
+
+  it('a plastic is left to the renderer, which lights its diffuse by the environment (Phong cannot have both)', () => {
+    const scene = sceneWith(new MeshStandardMaterial({ metalness: 0, roughness: 0.5 }), environmentTexture());
+    convertToPhongModel(scene);
+    expect(convertedOf(scene).envMap).toBe(null);
+  });
+
+  it('a black plastic has no diffuse to lose: it reflects the environment', () => {
+    const environment = environmentTexture();
+    const scene = sceneWith(new MeshStandardMaterial({ color: 0x000000, metalness: 0, roughness: 0.5 }), environment);
+    convertToPhongModel(scene);
+    expect(convertedOf(scene).envMap).toBe(environment);
+    expect(convertedOf(scene).reflectivity).toBeCloseTo(0.5 * environmentReflectance(0.5, new Color(0.04, 0.04, 0.04)), 9);
+  });
+
+  it('a PMREM environment (which Phong cannot reflect) is not set; the material’s own envMap wins over the scene’s', () => {
+    const pmrem = Object.assign(environmentTexture(), { isPMREMTexture: true });
+    const metal = sceneWith(new MeshStandardMaterial({ metalness: 1 }), pmrem);
+    convertToPhongModel(metal);
+    expect(convertedOf(metal).envMap).toBe(null);
+    const own = environmentTexture();
+    const withOwn = sceneWith(new MeshStandardMaterial({ metalness: 1, envMap: own, envMapIntensity: 2 }), environmentTexture());
+    convertToPhongModel(withOwn);
+    expect(convertedOf(withOwn).envMap).toBe(own);
+    expect(convertedOf(withOwn).reflectivity).toBeCloseTo(2, 9);
+  });
+
+  it('a root that is not a Scene has none; options.environment gives one, to toPhongModel too', () => {
+    const group = new Group();
+    group.add(new Mesh(new BoxGeometry(), new MeshStandardMaterial({ metalness: 1 })));
+    convertToPhongModel(group);
+    expect(((group.children[0] as Mesh).material as PhongModelMaterial).envMap).toBe(null);
+    const environment = environmentTexture();
+    const m = toPhongModel(new MeshStandardMaterial({ metalness: 1 }), { environment: { texture: environment, intensity: 3 } });
+    expect(m.envMap).toBe(environment);
+    expect((m as unknown as Params).reflectivity).toBeCloseTo(3, 9);
+    expect(phongParametersOf(new MeshStandardMaterial({ metalness: 1 }), { texture: environment }).reflectivity).toBeCloseTo(1, 9);
   });
 });
 

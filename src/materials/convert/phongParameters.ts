@@ -1,5 +1,6 @@
-import { AddOperation, Color, FloatType, RGBAFormat, UnsignedByteType } from 'three';
+import { AddOperation, Color, ColorManagement, FloatType, RGBAFormat, UnsignedByteType, Vector3 } from 'three';
 import type {
+  Euler,
   Material,
   MeshBasicMaterial,
   MeshLambertMaterial,
@@ -9,10 +10,22 @@ import type {
   MeshToonMaterial,
   Texture,
 } from 'three';
-import { DIELECTRIC_F0, dielectricF0, roughnessToPhong } from './roughnessToPhong';
+import { environmentReflectance } from './environmentReflectance';
+import { DIELECTRIC_F0, dielectricF0, roughnessToPhong, type PhongEquivalent } from './roughnessToPhong';
 
 /** MeshPhongMaterial parameters, with three's names: what PhongModelMaterial also takes. */
 export type PhongParameters = Record<string, unknown>;
+
+/**
+ * The scene's environment as the converter receives it: scene.environment, with
+ * scene.environmentIntensity and scene.environmentRotation. MeshStandardMaterial lights
+ * itself by it wherever its own envMap is null.
+ */
+export interface SceneEnvironment {
+  texture: Texture | null;
+  intensity?: number;
+  rotation?: Euler;
+}
 
 /** The material types phongParametersOf converts (the `type` three gives each). */
 export const SUPPORTED_MATERIAL_TYPES = [
@@ -62,24 +75,26 @@ const BASIC_KEYS = ['alphaMap', 'specularMap', 'wireframe', 'wireframeLinewidth'
  * - MeshPhongMaterial: everything, as is. MeshLambertMaterial and MeshToonMaterial: the same
  *   maps, specular black (they have no highlight); Toon's gradientMap has no equivalent.
  * - MeshStandardMaterial / MeshPhysicalMaterial: roughness, metalness and colour become
- *   shininess, specular and diffuse by roughnessToPhong (see there). A roughness or
- *   metalness map is reduced to the mean of its channel (G, B: three's convention), read
- *   when the texels can be; otherwise UNREADABLE_MAP_MEAN. Physical's ior, specularColor
- *   and specularIntensity set the dielectric F0; clearcoat, sheen, transmission,
- *   iridescence, anisotropy and dispersion have no Phong equivalent and are dropped.
- *   An envMap is added to the lit colour (AddOperation) with reflectivity = F0 (mean of
- *   its channels, mixed to 1 by metalness) × envMapIntensity; Phong reflects it sharp,
- *   whatever the roughness.
+ *   shininess, specular and diffuse by roughnessToPhong (see there: shininess 2/α² − 2,
+ *   specular = mix(F0, colour, metalness) × the lobe's energy factor, diffuse = colour ×
+ *   (1 − metalness)). A roughness or metalness map is reduced to the mean of its channel
+ *   (G, B: three's convention), read when the texels can be; otherwise UNREADABLE_MAP_MEAN:
+ *   per-texel metalness would need new textures (diffuse and specular colours baked from
+ *   map × metalnessMap), which a converter sharing the source's textures does not make.
+ *   Physical's ior, specularColor and specularIntensity set the dielectric F0; clearcoat,
+ *   sheen, transmission, iridescence, anisotropy and dispersion have no Phong equivalent
+ *   and are dropped. The environment: see standardEnv.
  * - MeshBasicMaterial is unlit, so its colour becomes emissive = color (emissiveMap = map),
  *   with color and specular black: no light changes it. `map` is kept too, for its alpha.
  *   Its aoMap and lightMap are dropped: on Basic they scale that colour, and Phong never
  *   scales emissive; vertex colours likewise reach only the (black) diffuse colour.
  *
+ * `environment` is the scene's (see SceneEnvironment); only the metallic-roughness types use it.
  * Any other material type throws an Error naming it and the supported ones.
  */
-export function phongParametersOf(material: Material): PhongParameters {
+export function phongParametersOf(material: Material, environment?: SceneEnvironment): PhongParameters {
   // three's own is* flags, not instanceof: they hold across two copies of three.
-  if (is<MeshStandardMaterial>(material, 'isMeshStandardMaterial')) return fromStandard(material); // Physical too
+  if (is<MeshStandardMaterial>(material, 'isMeshStandardMaterial')) return fromStandard(material, environment); // Physical too
   if (is<MeshPhongMaterial>(material, 'isMeshPhongMaterial')) return fromPhong(material);
   if (is<MeshLambertMaterial>(material, 'isMeshLambertMaterial')) return fromLambert(material);
   if (is<MeshToonMaterial>(material, 'isMeshToonMaterial')) return fromToon(material);
@@ -123,26 +138,51 @@ function envOf(m: MeshPhongMaterial | MeshLambertMaterial | MeshBasicMaterial): 
   return m.envMap ? pick(m, ENV_KEYS) : {};
 }
 
-function fromStandard(m: MeshStandardMaterial): PhongParameters {
+function fromStandard(m: MeshStandardMaterial, environment?: SceneEnvironment): PhongParameters {
   const roughness = m.roughness * mapMean(m.roughnessMap, 1);
   const metalness = m.metalness * mapMean(m.metalnessMap, 2);
   const f0 = is<MeshPhysicalMaterial>(m, 'isMeshPhysicalMaterial')
     ? dielectricF0(m.ior, m.specularColor, m.specularIntensity)
     : new Color(DIELECTRIC_F0, DIELECTRIC_F0, DIELECTRIC_F0);
-  const { shininess, specular, diffuse } = roughnessToPhong(roughness, metalness, m.color, f0);
-  return { ...pick(m, BASE_KEYS), ...pick(m, SURFACE_KEYS), color: diffuse, specular, shininess, ...standardEnv(m, metalness, f0) };
+  const phong = roughnessToPhong(roughness, metalness, m.color, f0);
+  const { shininess, specular, diffuse } = phong;
+  return { ...pick(m, BASE_KEYS), ...pick(m, SURFACE_KEYS), color: diffuse, specular, shininess, ...standardEnv(m, roughness, phong, environment) };
 }
 
 /**
- * Phong's default blending (MultiplyOperation, reflectivity 1) would paint the whole surface
- * colour × environment. three's standard shader adds the reflection, weighted by Fresnel
- * (F0 at normal incidence, 1 for a metal): so AddOperation, with that weight.
+ * The environment, three's MeshPhongMaterial way: envMap with AddOperation (the lit colour
+ * plus environment × reflectivity, as the standard shader adds its reflection; Phong's
+ * default, MultiplyOperation, would tint the whole surface by it), reflectivity =
+ * environmentReflectance(roughness, F0) × the intensity (see there for what it keeps).
+ *
+ * - The material's own envMap is always carried, with its envMapIntensity and rotation.
+ * - scene.environment (where the material has none) is also given to a Phong material by
+ *   the renderer itself, but only as diffuse light (a PMREM, which Phong's shader never
+ *   reflects); set as the material's envMap, Phong reflects it and loses that diffuse light.
+ *   So it is set only where the reflection is the bigger share, reflectivity > the diffuse
+ *   colour's luminance (metals, mostly), and never when it is already a PMREM (which
+ *   Phong's shader cannot reflect either).
  */
-function standardEnv(m: MeshStandardMaterial, metalness: number, f0: Color): PhongParameters {
-  if (!m.envMap) return {};
-  const f0Mean = (f0.r + f0.g + f0.b) / 3;
-  const weight = f0Mean + (1 - f0Mean) * Math.min(Math.max(metalness, 0), 1);
-  return { envMap: m.envMap, envMapRotation: m.envMapRotation.clone(), combine: AddOperation, reflectivity: weight * m.envMapIntensity };
+function standardEnv(m: MeshStandardMaterial, roughness: number, phong: PhongEquivalent, environment?: SceneEnvironment): PhongParameters {
+  const reflectivity = environmentReflectance(roughness, phong.reflectance);
+  if (m.envMap) return { envMap: m.envMap, envMapRotation: m.envMapRotation.clone(), combine: AddOperation, reflectivity: reflectivity * m.envMapIntensity };
+  const texture = environment?.texture;
+  if (!texture || isPMREM(texture) || reflectivity <= luminance(phong.diffuse)) return {};
+  return {
+    envMap: texture,
+    ...(environment.rotation ? { envMapRotation: environment.rotation.clone() } : {}),
+    combine: AddOperation,
+    reflectivity: reflectivity * (environment.intensity ?? 1),
+  };
+}
+
+function isPMREM(texture: Texture): boolean {
+  return (texture as Texture & { isPMREMTexture?: boolean }).isPMREMTexture === true;
+}
+
+function luminance(c: Color): number {
+  const k = ColorManagement.getLuminanceCoefficients(new Vector3());
+  return c.r * k.x + c.g * k.y + c.b * k.z;
 }
 
 /**
