@@ -9,6 +9,8 @@
 //      picture of each model.
 //   3. The converted model draws, with no WebGL error, and as bright as three's
 //      MeshStandardMaterial draws it (mean luminance within 15%).
+//   4. The same under scene.environment (a cube-map sky made in the page), converted by
+//      convertToPhongModel(scene): a metal reflects it, ours draws as three's Phong does.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
 import { formatStats, OVER24, P99, pixelStats } from './lighting/pixelStats';
@@ -251,6 +253,51 @@ describe('the converted models render', () => {
       // the same lights. Measured (converted / as loaded, linear): pmndrs 1.035, bunny 1.061,
       // suzi 1.081, pmndrsDressed 1.037. Before the highlight's energy factor (specular =
       // F0 alone): 1.034, 1.039, 0.324 (suzi, a rough white metal, a third as bright), 1.032.
+      expect(ratio, `${model}: mean luminance converted / as loaded`).toBeGreaterThanOrEqual(0.85);
+      expect(ratio, `${model}: mean luminance converted / as loaded`).toBeLessThanOrEqual(1.15);
+      expectQuietPage();
+    });
+  }
+});
+
+interface UnderEnvironment {
+  three: EncodedPixels;
+  ours: EncodedPixels;
+  original: EncodedPixels;
+  converted: EncodedPixels;
+  count: number;
+  reflections: { envMap: boolean; reflectivity: number }[];
+  errors: string[];
+  background: [number, number, number];
+}
+
+describe('under scene.environment (a sky made in the page), convertToPhongModel(scene)', () => {
+  for (const model of ['pmndrs', 'bunny', 'suzi'] as const) {
+    it(model, async () => {
+      const out = await h.call<UnderEnvironment>('convertModelsEnvironment', { model });
+      const three = decodePixels(out.three);
+      const ours = decodePixels(out.ours);
+      const original = decodePixels(out.original);
+      const converted = decodePixels(out.converted);
+      const pair = pixelStats(three, ours, { clear: out.background });
+      const luminance = { original: meanLuminance(original, backgroundMask(original, out.background)), converted: meanLuminance(converted, backgroundMask(converted, out.background)) };
+      const ratio = luminance.converted / luminance.original;
+      console.log(
+        `[convert.models] environment ${model}: reflections ${JSON.stringify(out.reflections)}; MeshPhongMaterial vs ours: ${formatStats(pair)}; against the picture as loaded (per pixel, not asserted): ${formatStats(pixelStats(original, converted, { clear: out.background }))}; mean luminance (linear) ${luminance.converted.toFixed(4)} converted vs ${luminance.original.toFixed(4)} as loaded, ratio ${ratio.toFixed(3)}`,
+      );
+      expect(out.errors, `${model}: WebGL errors`).toEqual([]);
+      expect(out.count).toBe(1);
+      // The metal (suzi: white, rough 1) reflects the sky: its envMap, reflectivity 1 × intensity 0.8.
+      // The plastics are left to the renderer, which lights their diffuse by it (as MeshPhongMaterial's).
+      const metal = model === 'suzi';
+      expect(out.reflections[0].envMap, `${model}: the sky is its envMap`).toBe(metal);
+      if (metal) expect(out.reflections[0].reflectivity).toBeCloseTo(0.8, 6);
+      expect(pair.coverage, `${model}: the model covers enough of the frame`).toBeGreaterThan(0.05);
+      // measured: max 0/255 for all three (ours takes the cube envMap and AddOperation as three's does)
+      expect(pair.max, `${model}: MeshPhongMaterial vs ours, max ≤ 1/255 (${formatStats(pair)})`).toBeLessThanOrEqual(1);
+      // As bright as three's MeshStandardMaterial under the same sky and lights, within 15%.
+      // Measured (converted / as loaded, linear): pmndrs 1.020, bunny 1.029, suzi 0.864 (Phong
+      // reflects the sky sharp, three blurs it at roughness 1: the sun's glow lands elsewhere).
       expect(ratio, `${model}: mean luminance converted / as loaded`).toBeGreaterThanOrEqual(0.85);
       expect(ratio, `${model}: mean luminance converted / as loaded`).toBeLessThanOrEqual(1.15);
       expectQuietPage();

@@ -3,8 +3,9 @@
 // GLTFLoader + DRACOLoader, the decoder served from three's own package. Nothing comes from
 // the network. Called from test/browser/convert.models.test.ts.
 import {
-  AmbientLight, Box3, Color, DirectionalLight, Group, MeshPhongMaterial, PerspectiveCamera, RepeatWrapping, Scene,
-  Sphere, TextureLoader, Vector3, type Material, type Mesh, type MeshStandardMaterial, type Object3D, type Texture,
+  AmbientLight, Box3, Color, CubeReflectionMapping, CubeTexture, DataTexture, DirectionalLight, Group, LinearFilter,
+  MeshPhongMaterial, PerspectiveCamera, RepeatWrapping, RGBAFormat, Scene, Sphere, SRGBColorSpace, TextureLoader,
+  UnsignedByteType, Vector3, type Material, type Mesh, type MeshStandardMaterial, type Object3D, type Texture,
   type WebGLRenderer,
 } from 'three';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
@@ -319,4 +320,79 @@ export async function convertModelsRender(args: { model: string }) {
   const programs = r.info.programs?.length ?? 0;
   for (const m of materials) m.dispose(); // the conversions, made here; the sources stay the loader's
   return { original: original.pixels, converted: converted.pixels, drawnWith: { original: original.drawnWith, converted: converted.drawnWith }, count, types, errors, programs, background: BACKGROUND_RGB };
+}
+
+// ---- under an environment
+
+/** The sky's colour (sRGB 0..255) in direction d: dark ground, blue above, a bright warm glow low in one direction. */
+function skyColour(x: number, y: number, z: number): [number, number, number] {
+  const length = Math.hypot(x, y, z);
+  const elevation = Math.asin(y / length);
+  if (elevation <= 0) return [40, 34, 28];
+  const up = 1 - elevation / (Math.PI / 2);
+  const glow = elevation < 0.5 ? Math.max(0, x / length) ** 8 * 255 : 0;
+  return [Math.min(255, 90 + 120 * up + glow), Math.min(255, 140 + 80 * up + glow), Math.min(255, 235 + glow * 0.8)];
+}
+
+/**
+ * A cube-map sky made here (no file), 32² texels a face, sRGB: a cube texture because
+ * that is what both three's MeshPhongMaterial and ours reflect as they are (an equirect
+ * envMap three's renderer turns into a cube for its own materials only).
+ */
+function skyTexture(): CubeTexture {
+  const size = 32;
+  // Face order px, nx, py, ny, pz, nz; (a, b) in [−1, 1] across the face.
+  const faces: ((a: number, b: number) => [number, number, number])[] = [
+    (a, b) => [1, -b, -a], (a, b) => [-1, -b, a], (a, b) => [a, 1, b], (a, b) => [a, -1, -b], (a, b) => [a, -b, 1], (a, b) => [-a, -b, -1],
+  ];
+  const images = faces.map((direction) => {
+    const data = new Uint8Array(size * size * 4);
+    for (let y = 0; y < size; y++) {
+      for (let x = 0; x < size; x++) {
+        const [dx, dy, dz] = direction(((x + 0.5) / size) * 2 - 1, ((y + 0.5) / size) * 2 - 1);
+        data.set([...skyColour(dx, dy, dz), 255], (y * size + x) * 4);
+      }
+    }
+    const face = new DataTexture(data, size, size, RGBAFormat, UnsignedByteType);
+    face.needsUpdate = true;
+    return face;
+  });
+  const texture = new CubeTexture(images as never, CubeReflectionMapping);
+  texture.format = RGBAFormat;
+  texture.type = UnsignedByteType;
+  texture.colorSpace = SRGBColorSpace;
+  texture.magFilter = texture.minFilter = LinearFilter;
+  texture.generateMipmaps = false;
+  texture.name = 'sky (made in the page)';
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/**
+ * Test 4. One model under the same lights plus scene.environment (skyTexture, intensity 0.8):
+ * as loaded; converted in place by convertToPhongModel(scene) (the Scene root hands its
+ * environment to the converter); and the pair three MeshPhongMaterial(phongParametersOf(m,
+ * environment)) against toPhongModel(m, { environment }). Plus each conversion's envMap and
+ * reflectivity.
+ */
+export async function convertModelsEnvironment(args: { model: string }) {
+  const root = await modelRoot(args.model);
+  const r = renderer(SIZE, SIZE);
+  const { scene, camera } = framedScene(root);
+  const sky = skyTexture();
+  scene.environment = sky;
+  scene.environmentIntensity = 0.8;
+  const environment = { texture: sky, intensity: scene.environmentIntensity, rotation: scene.environmentRotation };
+  const done = watchErrors(r);
+  const three = renderWith(r, root, scene, camera, (source) => new MeshPhongMaterial(phongParametersOf(source, environment)));
+  const ours = renderWith(r, root, scene, camera, (source) => toPhongModel(source, { brdf: 'three', environment }));
+  const original = renderWith(r, root, scene, camera, null);
+  const count = convertToPhongModel(scene, { brdf: 'three' });
+  const converted = renderWith(r, root, scene, camera, null);
+  const errors = done();
+  const materials = [...new Set(meshesOf(root).flatMap(materialsOf))] as PhongModelMaterial[];
+  const reflections = materials.map((m) => ({ envMap: m.envMap === sky, reflectivity: (m as unknown as { reflectivity: number }).reflectivity }));
+  for (const m of materials) m.dispose();
+  sky.dispose();
+  return { three: three.pixels, ours: ours.pixels, original: original.pixels, converted: converted.pixels, count, reflections, errors, background: BACKGROUND_RGB };
 }
