@@ -1,6 +1,6 @@
 import {
-  AddOperation, BackSide, BoxGeometry, Color, CustomBlending, DataTexture, DoubleSide, DstAlphaFactor,
-  Euler, FrontSide, GreaterDepth, Group, LessEqualDepth, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshNormalMaterial,
+  AddOperation, BackSide, BoxGeometry, Color, CubeTexture, CustomBlending, DataTexture, DoubleSide, DstAlphaFactor,
+  EquirectangularReflectionMapping, Euler, FrontSide, GreaterDepth, Group, LessEqualDepth, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshNormalMaterial,
   MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial, MixOperation, ObjectSpaceNormalMap,
   Plane, Points, PointsMaterial, ReverseSubtractEquation, RGBAFormat, Scene, ShaderMaterial, Texture, UnsignedByteType, Vector2,
   Vector3, type Material,
@@ -480,7 +480,7 @@ describe('the metallic-roughness mapping (the lecture’s alternative workflow)'
 // ---- the scene's environment ----
 
 describe('scene.environment, as the converter receives it', () => {
-  const environmentTexture = () => new Texture();
+  const environmentTexture = () => new CubeTexture();
   function sceneWith(material: Material, environment: Texture | null) {
     const scene = new Scene();
     scene.environment = environment;
@@ -517,11 +517,15 @@ describe('scene.environment, as the converter receives it', () => {
     expect(convertedOf(scene).reflectivity).toBeCloseTo(0.5 * environmentReflectance(0.5, new Color(0.04, 0.04, 0.04)), 9);
   });
 
-  it('a PMREM environment (which Phong cannot reflect) is not set; the material’s own envMap wins over the scene’s', () => {
+  it('only a cube map is set: not a PMREM, nor an equirectangular map; the material’s own envMap wins over the scene’s', () => {
     const pmrem = Object.assign(environmentTexture(), { isPMREMTexture: true });
     const metal = sceneWith(new MeshStandardMaterial({ metalness: 1 }), pmrem);
     convertToPhongModel(metal);
     expect(convertedOf(metal).envMap).toBe(null);
+    const equirect = Object.assign(new Texture(), { mapping: EquirectangularReflectionMapping });
+    const underEquirect = sceneWith(new MeshStandardMaterial({ metalness: 1 }), equirect);
+    convertToPhongModel(underEquirect);
+    expect(convertedOf(underEquirect).envMap).toBe(null);
     const own = environmentTexture();
     const withOwn = sceneWith(new MeshStandardMaterial({ metalness: 1, envMap: own, envMapIntensity: 2 }), environmentTexture());
     convertToPhongModel(withOwn);

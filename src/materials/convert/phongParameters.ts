@@ -1,4 +1,4 @@
-import { AddOperation, Color, ColorManagement, FloatType, RGBAFormat, UnsignedByteType, Vector3 } from 'three';
+import { AddOperation, Color, ColorManagement, CubeReflectionMapping, FloatType, RGBAFormat, UnsignedByteType, Vector3 } from 'three';
 import type {
   Euler,
   Material,
@@ -160,14 +160,16 @@ function fromStandard(m: MeshStandardMaterial, environment?: SceneEnvironment): 
  *   the renderer itself, but only as diffuse light (a PMREM, which Phong's shader never
  *   reflects); set as the material's envMap, Phong reflects it and loses that diffuse light.
  *   So it is set only where the reflection is the bigger share, reflectivity > the diffuse
- *   colour's luminance (metals, mostly), and never when it is already a PMREM (which
- *   Phong's shader cannot reflect either).
+ *   colour's luminance (metals, mostly), and only when it is a cube map: a PMREM is
+ *   never reflected by Phong's shader, and an equirectangular map three's renderer turns
+ *   into a cube for its own materials only (PhongModelMaterial binds it as it is, which
+ *   WebGL refuses), so those stay the renderer's diffuse light.
  */
 function standardEnv(m: MeshStandardMaterial, roughness: number, phong: PhongEquivalent, environment?: SceneEnvironment): PhongParameters {
   const reflectivity = environmentReflectance(roughness, phong.reflectance);
   if (m.envMap) return { envMap: m.envMap, envMapRotation: m.envMapRotation.clone(), combine: AddOperation, reflectivity: reflectivity * m.envMapIntensity };
   const texture = environment?.texture;
-  if (!texture || isPMREM(texture) || reflectivity <= luminance(phong.diffuse)) return {};
+  if (!texture || !isCubeMap(texture) || reflectivity <= luminance(phong.diffuse)) return {};
   return {
     envMap: texture,
     ...(environment.rotation ? { envMapRotation: environment.rotation.clone() } : {}),
@@ -176,8 +178,9 @@ function standardEnv(m: MeshStandardMaterial, roughness: number, phong: PhongEqu
   };
 }
 
-function isPMREM(texture: Texture): boolean {
-  return (texture as Texture & { isPMREMTexture?: boolean }).isPMREMTexture === true;
+/** A cube texture that Phong's shader reflects as it is: cube-reflection mapped, not a PMREM. */
+function isCubeMap(texture: Texture): boolean {
+  return texture.mapping === CubeReflectionMapping && (texture as Texture & { isPMREMTexture?: boolean }).isPMREMTexture !== true;
 }
 
 function luminance(c: Color): number {

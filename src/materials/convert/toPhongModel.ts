@@ -9,7 +9,8 @@ export interface ToPhongModelOptions {
   dispose?: boolean;
   /**
    * The scene's environment, which a MeshStandardMaterial without an envMap reflects: a
-   * metal's reflection of it becomes the converted material's envMap (see phongParametersOf).
+   * metal's reflection of a cube map becomes the converted material's envMap (see
+   * phongParametersOf, standardEnv).
    * convertToPhongModel takes it from its root when that is a Scene and this is not given.
    */
   environment?: SceneEnvironment;
