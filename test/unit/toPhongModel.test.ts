@@ -392,8 +392,9 @@ describe('highlightEnergy: how much brighter three’s GGX is than its Blinn-Pho
       // Phong with Schlick F from the scaled specular colour (F = c_s + (1 − c_s)(1 − v·h)⁵, as three writes it).
       const phong = sphereMean((nv) => albedoAt(nv, blinnPhong(shininess, specular.r), 60), 24);
       // three's multiple-scattering compensation makes a white metal's direct light all of it (1 / Ess × Ess).
-      expect(phong, `roughness ${roughness}`).toBeGreaterThan(0.9);
-      expect(phong, `roughness ${roughness}`).toBeLessThan(1.05);
+      // measured: 0.996, 0.996, 0.997 (Schlick's F from a c_s above 1 falls toward 1 at grazing angles)
+      expect(phong, `roughness ${roughness}`).toBeGreaterThan(0.98);
+      expect(phong, `roughness ${roughness}`).toBeLessThan(1.01);
     }
   });
 });
