@@ -3,8 +3,8 @@ import type { ParamValue, Schema } from '../../params/schema';
 import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
 import { registerShadingLabChunks } from '../glslChunks';
-import { compilesInParallel, compileVariant, isReady, SETTLE_MS, type VariantEntry } from './backgroundCompile';
-import { generalVariant, specialisedVariant, type LightVariant, type LoopOptions } from './lightFeatures';
+import type { LoopOptions } from './lightFeatures';
+import { LightPrograms } from './lightPrograms';
 import { MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
 import { lightPackFor } from './packPool';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
@@ -39,12 +39,8 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   declare private templates: { vertex: string; fragment: string; count: number };
   /** What the last draw bound (see onBeforeRender): the pack, and the renderer's shadow state as one number. */
   declare private bound: { pack: LightPack | null; shadowState: number };
-  /**
-   * The light-set programs (lightLoop 'auto'): the one drawn with now, those compiled or being
-   * compiled in the background (by variant key; cleared when a material option changes the
-   * program), and the objects drawn with this material in the current frame.
-   */
-  declare private variants: { drawn: LightVariant | null; entries: Map<string, VariantEntry>; known: Map<string, LightVariant>; frame: number; objects: Object3D[]; wanted: { key: string; since: number } };
+  /** The light-set programs (lightLoop 'auto'): the one drawn with, those compiled in the background. */
+  declare private variants: LightPrograms;
   declare disposed: boolean;
   /** Set by the background compiler around its warm-up draw (backgroundCompile.ts). */
   declare warming: boolean;
@@ -79,7 +75,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.lights = false; // our lights: three's would tie the program to the light count
     this.clipping = true;
     Object.defineProperty(this, 'bound', { value: { pack: null, shadowState: -1 }, writable: true, configurable: true });
-    Object.defineProperty(this, 'variants', { value: { drawn: null, entries: new Map(), known: new Map(), frame: -1, objects: [], wanted: { key: '', since: 0 } }, writable: true, configurable: true });
+    Object.defineProperty(this, 'variants', { value: new LightPrograms(this), writable: true, configurable: true });
     Object.defineProperty(this, 'disposed', { value: false, writable: true, configurable: true });
     Object.defineProperty(this, 'warming', { value: false, writable: true, configurable: true });
     this.setDefine('SL_LIT', this.isLit());
@@ -94,7 +90,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.vertexShader = this.templates.vertex.replaceAll(UNROLLED_COUNT, String(n));
     this.fragmentShader = this.templates.fragment.replaceAll(UNROLLED_COUNT, String(n));
     this.needsUpdate = true;
-    this.variants?.entries.clear();
+    this.variants?.reset();
   }
 
   /** Sets or clears a define; a change needs another program (needsUpdate), no change costs nothing. */
@@ -104,7 +100,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     else delete this.defines[name];
     this.needsUpdate = true;
     // the variants compiled so far were for the old program
-    this.variants?.entries.clear();
+    this.variants?.reset();
   }
 
   protected applyParam(name: string, value: ParamValue): void {
@@ -150,39 +146,8 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
       this.uniformsGroups = [pack.uniforms.block];
     }
     if (this.params.lightLoop === 'unrolled') this.writeLightCount(pack.count);
-    const variant = this.chooseVariant(pack, renderer, scene, camera, object ?? scene);
+    const variant = this.variants.choose(pack, this.params as unknown as LoopOptions, renderer, scene, camera, object ?? scene);
     if (variant.clustered) pack.clusters.ensure(pack.uniforms, renderer);
-  }
-
-  /**
-   * The program to draw with for this pack's lights: the one made for them when it is
-   * compiled (lightLoop 'auto'), else the general one, which draws every light set, while the
-   * specialised one compiles in the background; so no frame waits for a compile.
-   */
-  private chooseVariant(pack: LightPack, renderer: WebGLRenderer, scene: Object3D, camera: Camera, object: Object3D): LightVariant {
-    const o = this.params as unknown as LoopOptions;
-    const general = generalVariant(o);
-    const wanted = specialisedVariant(pack.features, o);
-    const v = this.variants;
-    const now = performance.now();
-    if (v.wanted.key !== wanted.key) v.wanted = { key: wanted.key, since: now };
-    const frame = renderer.info.render.frame;
-    if (v.frame !== frame) {
-      v.frame = frame;
-      v.objects = [];
-    }
-    if (!v.objects.includes(object) && v.objects.length < 8) v.objects.push(object);
-    v.known.set(wanted.key, wanted);
-    v.known.set(general.key, general);
-    let draw = wanted;
-    if (wanted.key !== general.key) {
-      let entry = v.entries.get(wanted.key);
-      const settled = compilesInParallel(renderer) || now - v.wanted.since >= SETTLE_MS;
-      if (!entry && settled) v.entries.set(wanted.key, (entry = compileVariant({ host: this, key: wanted.key, renderer, scene, camera, objects: [...v.objects], target: renderer.getRenderTarget() })));
-      if (!entry || !isReady(entry)) draw = general;
-    }
-    if (draw.key !== v.drawn?.key) this.swapVariant(draw.key);
-    return draw;
   }
 
   /**
@@ -191,19 +156,6 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
    */
   get lightProgram(): string {
     return this.variants.drawn?.key ?? 'general';
-  }
-
-  /** Puts the defines of a known variant on (taking the last one's off); returns the key that was on. */
-  swapVariant(key: string): string {
-    const v = this.variants;
-    const before = v.drawn?.key ?? '';
-    const next = v.known.get(key);
-    if (!next || key === before) return before;
-    for (const name of Object.keys(v.drawn?.defines ?? {})) delete this.defines[name];
-    Object.assign(this.defines, next.defines);
-    v.drawn = next;
-    this.needsUpdate = true;
-    return before;
   }
 
   // Renderer features that change our program, once each, as they change three's: shadows on or off, and their filter.

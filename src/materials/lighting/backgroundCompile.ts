@@ -1,7 +1,7 @@
 import { Mesh, Scene, WebGLRenderTarget, type BufferGeometry, type RenderTargetOptions, type Camera, type Material, type Object3D, type WebGLRenderer } from 'three';
 
 /** A program three is compiling or has compiled (WebGLProgram.isReady polls KHR_parallel_shader_compile). */
-interface ProgramLike {
+export interface ProgramLike {
   isReady(): boolean;
   program?: WebGLProgram;
 }
@@ -13,17 +13,24 @@ export interface VariantEntry {
   gl?: WebGL2RenderingContext;
 }
 
-/** What a material lends the compiler: a way to put a variant's defines on and take them off again. */
+/** The material whose variant is compiled. */
 export interface VariantHost {
-  /** Puts the defines of `key` on the material (needsUpdate); returns the key that was on. */
-  swapVariant(key: string): string;
   readonly disposed: boolean;
   /** While true, a draw keeps the defines and the light pack it has (the warm-up draw). */
   warming: boolean;
 }
+/** A way to put a variant's defines on the material and take them off again (returns the key that was on). */
+interface Defines {
+  putOn(key: string): string;
+}
+interface DrawnProgram {
+  currentProgram?: ProgramLike;
+  uniformsList?: unknown;
+}
 
 interface Job {
   host: VariantHost & Material;
+  programs: Defines;
   key: string;
   entry: VariantEntry;
   renderer: WebGLRenderer;
@@ -69,19 +76,21 @@ function runQueue(): void {
   for (const job of queue.splice(0)) startJob(job);
 }
 
-function startJob({ host, key, entry, renderer, scene, camera, objects, target }: Job): void {
+function startJob({ host, programs: defines, key, entry, renderer, scene, camera, objects, target }: Job): void {
   if (host.disposed) {
     entry.state = 'failed';
     return;
   }
-  const before = host.swapVariant(key);
+  const props = renderer.properties.get(host) as DrawnProgram;
+  const drawnWith = props.currentProgram;
+  const before = defines.putOn(key);
   const drawnInto = [renderer.getRenderTarget(), renderer.getActiveCubeFace(), renderer.getActiveMipmapLevel()] as const;
   renderer.setRenderTarget(target);
   try {
     const programs = new Set<ProgramLike>();
     for (const object of objects) {
       renderer.compile(object, camera, scene as Scene);
-      const program = (renderer.properties.get(host) as { currentProgram?: ProgramLike }).currentProgram;
+      const program = props.currentProgram;
       if (program) programs.add(program);
     }
     entry.programs = [...programs];
@@ -97,7 +106,10 @@ function startJob({ host, key, entry, renderer, scene, camera, objects, target }
   } catch {
     entry.state = 'failed';
   } finally {
-    host.swapVariant(before);
+    defines.putOn(before);
+    // the material draws on with the program it had, until this one is ready
+    props.currentProgram = drawnWith;
+    props.uniformsList = null;
     renderer.setRenderTarget(...drawnInto);
   }
 }

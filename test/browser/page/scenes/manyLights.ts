@@ -53,7 +53,7 @@ function makeLights(a: ManyLightsArgs): Light[] {
   for (let i = 0; i < a.lights; i++) {
     const spot = a.kind === 'spot' || (a.kind === 'mixed' && i % 3 === 0);
     const color = new Color().setHSL(rnd(), 0.8, 0.55);
-    const intensity = (range > 0 ? 3 : 0.2) * (0.5 + rnd());
+    const intensity = (range > 0 ? 3 : 0.2) * (0.5 + rnd()) * Math.min(1, 150 / a.lights); // dense scenes dimmer, so that nothing saturates
     const l = spot ? new SpotLight(color, intensity * 2, range, 0.5 + rnd() * 0.4, rnd(), 2) : new PointLight(color, intensity, range, 2);
     l.position.set((rnd() - 0.5) * 12, 0.3 + rnd() * 1.2, (rnd() - 0.5) * 12);
     if (spot) {
@@ -161,6 +161,7 @@ function drawThree(r: WebGLRenderer, a: ManyLightsArgs, target: WebGLRenderTarge
     scene.add(...batch);
     ambient.visible = first === 0;
     material.blending = first === 0 ? NoBlending : AdditiveBlending;
+    scene.background = first === 0 ? new Color(0) : null; // a background colour would clear the target every pass
     r.render(scene, camera);
     r.autoClear = false;
     scene.remove(...batch);

@@ -1,0 +1,101 @@
+import type { Camera, Material, Object3D, WebGLRenderer } from 'three';
+import { compilesInParallel, compileVariant, isReady, SETTLE_MS, type ProgramLike, type VariantEntry } from './backgroundCompile';
+import { generalVariant, specialisedVariant, type LightVariant, type LoopOptions } from './lightFeatures';
+import type { LightPack } from './lightPack';
+
+/** What three keeps of a material (renderer.properties): the program it draws with. */
+interface DrawnProgram {
+  currentProgram?: ProgramLike;
+  uniformsList?: unknown;
+}
+type LitHost = Material & { defines: Record<string, unknown>; disposed: boolean; warming: boolean };
+
+/**
+ * A lit material's programs for light sets (lightLoop 'auto'). The one to draw with is the
+ * specialised one once it is compiled, else the general one. A switch between two compiled
+ * programs hands three the program itself (and the defines that made it), without a new
+ * material version: three's key for a program counts the scene's lights even for a material
+ * that reads none, so a version change after a light change would compile the general
+ * program again, in the frame.
+ */
+export class LightPrograms {
+  drawn: LightVariant | null = null;
+  private readonly entries = new Map<string, VariantEntry>();
+  private readonly known = new Map<string, LightVariant>();
+  private readonly compiled = new Map<string, ProgramLike>();
+  private frame = -1;
+  private objects: Object3D[] = [];
+  private wanted = { key: '', since: 0 };
+
+  constructor(private readonly material: LitHost) {}
+
+  /** A material option changed the program: what was compiled is for the old one. */
+  reset(): void {
+    this.entries.clear();
+    this.compiled.clear();
+  }
+
+  /** The variant to draw this pack's lights with, put on the material. */
+  choose(pack: LightPack, o: LoopOptions, renderer: WebGLRenderer, scene: Object3D, camera: Camera, object: Object3D): LightVariant {
+    this.remember(renderer);
+    const general = generalVariant(o);
+    const wanted = specialisedVariant(pack.features, o);
+    const now = performance.now();
+    if (this.wanted.key !== wanted.key) this.wanted = { key: wanted.key, since: now };
+    this.seen(renderer, object);
+    this.known.set(wanted.key, wanted).set(general.key, general);
+    let draw = wanted;
+    if (wanted.key !== general.key) {
+      let entry = this.entries.get(wanted.key);
+      const settled = compilesInParallel(renderer) || now - this.wanted.since >= SETTLE_MS;
+      if (!entry && settled) {
+        entry = compileVariant({ host: this.material, programs: this, key: wanted.key, renderer, scene, camera, objects: [...this.objects], target: renderer.getRenderTarget() });
+        this.entries.set(wanted.key, entry);
+      }
+      if (entry && isReady(entry) && !this.compiled.has(wanted.key)) this.compiled.set(wanted.key, entry.programs[0]);
+      if (!this.compiled.has(wanted.key)) draw = general;
+    }
+    if (draw.key !== this.drawn?.key) this.switchTo(draw.key, renderer);
+    return draw;
+  }
+
+  // The program three drew the last variant with (its first compile happens in a frame, as for any material).
+  private remember(renderer: WebGLRenderer): void {
+    const current = (renderer.properties.get(this.material) as DrawnProgram).currentProgram;
+    if (!current || !this.drawn) return;
+    const known = this.compiled.get(this.drawn.key);
+    if (known === current) return;
+    // three compiled another program for reasons of its own (fog, maps, another kind of object): start again from it
+    if (known) this.reset();
+    this.compiled.set(this.drawn.key, current);
+  }
+
+  private seen(renderer: WebGLRenderer, object: Object3D): void {
+    if (this.frame !== renderer.info.render.frame) {
+      this.frame = renderer.info.render.frame;
+      this.objects = [];
+    }
+    if (!this.objects.includes(object) && this.objects.length < 8) this.objects.push(object);
+  }
+
+  private switchTo(key: string, renderer: WebGLRenderer): void {
+    this.putOn(key);
+    const program = this.compiled.get(key);
+    const props = renderer.properties.get(this.material) as DrawnProgram;
+    if (program && props.currentProgram) {
+      props.currentProgram = program;
+      props.uniformsList = null; // three reads the program's uniforms again
+    } else this.material.needsUpdate = true; // not compiled yet: three compiles it (the first frame)
+  }
+
+  /** Puts a known variant's defines on the material (the last one's off), nothing else; returns the key that was on. */
+  putOn(key: string): string {
+    const before = this.drawn?.key ?? '';
+    const next = this.known.get(key);
+    if (!next || key === before) return before;
+    for (const name of Object.keys(this.drawn?.defines ?? {})) delete this.material.defines[name];
+    Object.assign(this.material.defines, next.defines);
+    this.drawn = next;
+    return before;
+  }
+}
