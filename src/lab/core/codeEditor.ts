@@ -131,3 +131,15 @@ export function createCodeEditor(parent: HTMLElement, opts: CodeEditorOptions): 
 
 /** The editor whose root element is `el` (`.lab-code-editor`), for tools and tests; undefined if none. */
 export const codeEditorOf = (el: Element): CodeEditor | undefined => (el as Element & { labCodeEditor?: CodeEditor }).labCodeEditor;
+
+/**
+ * The editor's keys, as a short visible note under it: Tab indents inside the editor, so the
+ * way out by keyboard (Esc, then Tab within two seconds: CodeMirror's tab-focus mode) has to
+ * be said where it is needed.
+ */
+export function codeEditorKeysNote(runWhat: string): HTMLParagraphElement {
+  const note = document.createElement('p');
+  note.className = 'lab-code-keys';
+  note.textContent = `Keys: Tab indents · Esc then Tab (within 2 s) leaves the editor · Ctrl+Enter ${runWhat}`;
+  return note;
+}

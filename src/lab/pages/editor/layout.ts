@@ -1,3 +1,4 @@
+import { codeEditorKeysNote } from '../../core/codeEditor';
 import type { Stage } from './state';
 
 const el = <K extends keyof HTMLElementTagNameMap>(tag: K, className: string, text?: string): HTMLElementTagNameMap[K] => {
@@ -33,7 +34,7 @@ export function createEditorLayout(host: HTMLElement) {
   log.tabIndex = 0; // it scrolls: reachable from the keyboard (axe: scrollable-region-focusable)
   log.setAttribute('role', 'status');
   log.setAttribute('aria-live', 'polite');
-  code.append(toolbar, editorHost, log);
+  code.append(toolbar, editorHost, codeEditorKeysNote('compiles'), log);
 
   const view = el('div', 'editor-view');
   const canvasHost = el('div', 'editor-canvas');

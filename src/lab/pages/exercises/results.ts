@@ -35,6 +35,7 @@ function figure(kind: string, caption: string): { box: HTMLElement; canvas: HTML
 /** The verdict, and per view the target, yours and their difference as a heat map. */
 export function createResults(host: HTMLElement): Results {
   const verdictBox = el('section', 'ex-verdict');
+  verdictBox.setAttribute('role', 'status');
   verdictBox.setAttribute('aria-live', 'polite');
   const badge = el('span', 'ex-badge');
   const summary = el('p', 'ex-summary');

@@ -1,4 +1,4 @@
-import { createCodeEditor, type CodeEditor, type EditorDiagnostic } from '../../core/codeEditor';
+import { codeEditorKeysNote, createCodeEditor, type CodeEditor, type EditorDiagnostic } from '../../core/codeEditor';
 import type { CompileFailure } from './grader';
 import type { Exercise, ShaderPair } from './types';
 import { button, el } from './ui';
@@ -66,7 +66,7 @@ export function createWorkspace(host: HTMLElement, actions: WorkspaceActions): W
   const make = (h: HTMLElement, label: string, minLines: number): CodeEditor => createCodeEditor(h, { doc: '', ariaLabel: label, onChange: actions.edited, onRun: actions.check, minLines });
   const editors = { vertex: make(vertex.host, 'Vertex shader', 6), fragment: make(fragment.host, 'Fragment shader', 12) };
   const editorsBox = el('div', 'ex-editors');
-  editorsBox.append(vertex.box, fragment.box);
+  editorsBox.append(vertex.box, fragment.box, codeEditorKeysNote('checks'));
   host.append(card, bar, shareBox, editorsBox);
 
   return {
