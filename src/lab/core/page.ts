@@ -10,6 +10,12 @@ export interface LabPage {
   order: number;
   /** One or two sentences shown under the title. */
   description: string;
+  /**
+   * The course's notes on what the page shows (docs/notes/*.md), as a URL: the shell links
+   * them beside the description. new URL('…/docs/notes/x.md', import.meta.url), so that Vite
+   * serves the file as it is in dev and copies it into a build.
+   */
+  notes?: string;
   /** The lecture's demos and other starting points; applying one remounts the page with its state. */
   presets?: Preset[];
   /** The schemas behind the page's URL state, with their key prefixes: the CLI's flags come from these. */

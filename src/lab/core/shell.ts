@@ -74,6 +74,9 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     }
     tabs.get(page.id)?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
     dom.title.textContent = page.title;
+    dom.notes.hidden = !page.notes;
+    dom.notes.href = page.notes ?? '';
+    dom.notes.title = `The course's notes on what the ${page.title} page shows (opens in a new tab)`;
     fillPresets(dom.presetSelect, page);
     describe(dom, page, link.preset, link.modified);
     const ctx: PageContext = {

@@ -7,6 +7,8 @@ export interface ShellDom {
   /** The demo's title (or nothing) and its text, in one paragraph; the "(modified)" mark on the title's line. */
   description: { demo: HTMLElement; modified: HTMLElement; text: HTMLElement };
   backToDemo: HTMLButtonElement;
+  /** The link to the course's notes on the page (hidden when it has none). */
+  notes: HTMLAnchorElement;
   viewport: HTMLElement;
   panel: HTMLElement;
   status: HTMLElement;
@@ -93,8 +95,11 @@ export function buildShell(root: HTMLElement, onBackToDemo: () => void): ShellDo
   paragraph.append(demo, text);
   // The "(modified)" mark and "Back to demo" sit on the title's line: the picture keeps its size when they appear.
   const backToDemo = button('lab-back-to-demo', 'Back to demo', onBackToDemo);
+  const notes = el('a', 'lab-notes', 'Notes');
+  notes.target = '_blank';
+  notes.rel = 'noopener';
   const titleRow = el('div', 'lab-intro-title');
-  titleRow.append(title, modified, backToDemo);
+  titleRow.append(title, notes, modified, backToDemo);
   const actions = el('div', 'lab-intro-actions');
   actions.append(expandableIntro(intro, paragraph));
   intro.append(titleRow, paragraph, actions);
@@ -107,5 +112,5 @@ export function buildShell(root: HTMLElement, onBackToDemo: () => void): ShellDo
   const status = el('footer', 'lab-status');
   status.setAttribute('role', 'status');
   root.append(skip, header, main, status);
-  return { nav, presetSelect, title, description: { demo, modified, text }, backToDemo, viewport, panel, status };
+  return { nav, presetSelect, title, description: { demo, modified, text }, backToDemo, notes, viewport, panel, status };
 }

@@ -75,6 +75,7 @@ export const page: LabPage = {
   id: 'branches',
   title: 'Branches',
   order: 7,
+  notes: new URL('../../../../docs/notes/10-shader-thinking.md', import.meta.url).href,
   description:
     "Thinking about shaders: the same little program runs over many pixels in lock-step, so where neighbours disagree about an if, they run both paths. if (x > .5) { big } else { small } against the same picture from built-ins (step, mix), and against a condition on a uniform, with each way's measured cost. On SwiftShader, a CPU that runs pixels in groups, both paths cost wherever a group disagrees.",
   presets,

@@ -90,6 +90,7 @@ export const page: LabPage = {
   id: 'editor',
   title: 'Shader editor',
   order: 9,
+  notes: new URL('../../../../docs/notes/06-coordinates-normals.md', import.meta.url).href,
   description:
     'Edit the library’s GLSL live, or write your own THREE.ShaderMaterial from the lecture’s template: errors show at their line, uniforms become controls, and the result exports as a module.',
   schemas: [{ owner: 'Shader editor', prefix: '', schema: EDITOR_SCHEMA }],

@@ -41,6 +41,7 @@ export const page: LabPage = {
   id: 'exercises',
   title: 'Exercises',
   order: 8,
+  notes: new URL('../../../../docs/notes/README.md', import.meta.url).href,
   description: 'Write the lecture’s shaders yourself: each exercise is graded against the library’s own material over several views, with a heat map of where yours differs and what the mistake looks like.',
   schemas: [{ owner: 'Exercises page', prefix: '', schema: EXERCISES_SCHEMA }],
   mount,

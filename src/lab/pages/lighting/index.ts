@@ -90,6 +90,7 @@ export const page: LabPage = {
   id: 'lighting',
   title: 'Lighting',
   order: 1,
+  notes: new URL('../../../../docs/notes/01-lighting-model.md', import.meta.url).href,
   description:
     'The classic local lighting model — emissive + ambient + diffuse + specular — on the sphere test probe, next to three.js’s MeshPhongMaterial under the same lights (three divides by π, normalises its specular and has no ambient colour of its own: ours with brdf ‘three’ is its maths). Side by side on the sphere; View › layout also splits one picture with a divider, or adds a second camera. Drag to orbit.',
   presets,

@@ -72,6 +72,7 @@ export const page: LabPage = {
   id: 'materials',
   title: 'Materials',
   order: 6,
+  notes: new URL('../../../../docs/notes/04-full-model.md', import.meta.url).href,
   description:
     "What does THREE actually do? One sphere, one light, one colour under a ShaderMaterial (ours), MeshPhongMaterial, MeshStandardMaterial and MeshPhysicalMaterial; the alternative workflow (metalness and roughness against c_s and p); and why normals go through the inverse transpose. three's lights are × π for its materials, which divide by π.",
   presets,

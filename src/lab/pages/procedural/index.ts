@@ -111,6 +111,7 @@ export const page: LabPage = {
   id: 'procedural',
   title: 'Procedural',
   order: 3,
+  notes: new URL('../../../../docs/notes/11-stripes-aliasing.md', import.meta.url).href,
   description:
     'Stripes, checker, grid, dots and rings that stay anti-aliased magnified and minified: step, blur, fwidth, the exact box average and supersampling, side by side, with the error against the ground truth. Drag (or arrow keys) to orbit, wheel or + / − to zoom; drag the divider to compare.',
   presets,

@@ -81,6 +81,7 @@ export const page: LabPage = {
   id: 'scene',
   title: 'Scene',
   order: 5,
+  notes: new URL('../../../../docs/notes/07-three-lights.md', import.meta.url).href,
   description:
     "The drop-in, demonstrated: glTF models (CC0, @pmndrs/assets) under three's five light kinds, with shadows and fog. Left, every mesh with three's MeshPhongMaterial; right, the same meshes converted to ours by convertToPhongModel. Add lights and watch the program counts.",
   presets,

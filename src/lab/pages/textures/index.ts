@@ -116,6 +116,7 @@ export const page: LabPage = {
   id: 'textures',
   title: 'Textures',
   order: 2,
+  notes: new URL('../../../../docs/notes/08-image-textures.md', import.meta.url).href,
   description:
     'Image textures as the lecture explains them: the texture object carries the image, its mip-maps and the sampling parameters; the fragment shader knows how far the next pixel is and picks the level; a bias shifts it. Drag to orbit, drag the divider to compare, drop an image of yours on the view.',
   presets,
