@@ -124,4 +124,15 @@ describe('the Teacher page', () => {
     expect(await page.locator('.lab-status').textContent()).toContain('exercises[0].status');
     expect(await readTable(page)).toEqual(before);
   });
+
+  it('keeps nothing in its URL: a key there is reported in words, and the page still works', async () => {
+    const { page } = lab;
+    await page.evaluate(() => {
+      delete document.body.dataset.rendered;
+      location.hash = '#/teacher?students=anna';
+    });
+    await page.waitForFunction(() => document.body.dataset.rendered === 'teacher', null, { timeout: 120_000 });
+    expect(await page.locator('.lab-status').textContent()).toMatch(/students/);
+    expect(await page.locator('.teacher-empty').textContent()).toMatch(/No results/);
+  });
 });

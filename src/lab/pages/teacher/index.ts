@@ -1,13 +1,18 @@
 import './teacher.css';
 import { button, el } from '../../core/dom';
 import type { LabPage, PageContext } from '../../core/page';
+import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
+import type { Schema } from '../../../params/schema';
 import { parseResults, RESULTS_FILE_NAME, RESULTS_FORMAT } from '../../../course/resultsFormat';
 import { acceptDrops, readFiles, type DroppedFile } from './files';
 import { resultsTable, type StudentResults } from './table';
 
 /** The page's "rendered" signal: raised once its (empty) table is on the page. */
 export const RENDERED_SIGNAL = 'teacher';
+
+/** The page keeps nothing in its URL (students' files are not put in links): any key there is reported as unknown. */
+export const TEACHER_SCHEMA: Schema = {};
 
 function intro(): HTMLElement {
   const box = el('section', 'teacher-intro');
@@ -31,6 +36,7 @@ function caveat(): HTMLElement {
 
 function mount(ctx: PageContext): () => void {
   const signal = renderedSignal(RENDERED_SIGNAL);
+  const urlProblems = createPageState(ctx, 'Teacher page', TEACHER_SCHEMA).problems;
   const students = new Map<string, StudentResults>();
   const root = el('div', 'teacher-page');
   const input = el('input', 'teacher-input');
@@ -55,7 +61,7 @@ function mount(ctx: PageContext): () => void {
 
   const show = (refused: string[]) => {
     problems.replaceChildren(...refused.map((m) => el('li', undefined, m)));
-    ctx.report(refused);
+    ctx.report([...urlProblems, ...refused]);
     const list = [...students.values()];
     clear.disabled = list.length === 0;
     tableBox.replaceChildren(list.length ? resultsTable(list) : el('p', 'teacher-empty', 'No results loaded yet.'));
@@ -94,5 +100,6 @@ export const page: LabPage = {
   title: 'Teacher',
   order: 10,
   description: "A teacher's view of the class: load the result files the students exported from the Exercises page and see, exercise by exercise, who passed, who failed and who has not tried, with the number of attempts.",
+  schemas: [{ owner: 'Teacher page', prefix: '', schema: TEACHER_SCHEMA }],
   mount,
 };
