@@ -1,7 +1,8 @@
 // Every link of the README and the docs (docs/**/*.md) points at something that is there: a
 // relative link at a file of the repository (and a #fragment at one of its headings), a link
 // into the lab (http://127.0.0.1:5173/#/<page>?demo=<id>, what `npm start` serves) at a page
-// of src/lab/pages and one of its demos. And the lab's "Notes" links point at notes that exist.
+// of src/lab/pages and one of its demos. And the lab's "Notes" links (a page's `notes`, a
+// note imported as ?url&no-inline) point at notes that exist.
 import { describe, expect, it } from 'vitest';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
@@ -105,10 +106,12 @@ describe('links of the README and the docs', () => {
     let linked = 0;
     for (const id of pages) {
       const index = join(ROOT, 'src/lab/pages', id, 'index.ts');
-      const m = /notes:\s*new URL\('([^']+)',\s*import\.meta\.url\)/.exec(readFileSync(index, 'utf8'));
+      const text = readFileSync(index, 'utf8');
+      const m = /^import (\w+) from '([^']+\.md)\?url&no-inline';$/m.exec(text);
       if (!m) continue;
+      expect(text, `the ${id} page gives the note it imports as its notes`).toMatch(new RegExp(`^  notes(: ${m[1]})?,$`, 'm'));
       linked++;
-      const target = resolve(dirname(index), m[1]);
+      const target = resolve(dirname(index), m[2]);
       expect(relative(ROOT, target), `the ${id} page's notes`).toMatch(/^docs\/notes\/[\w-]+\.md$/);
       expect(existsSync(target), `the ${id} page's notes: ${relative(ROOT, target)}`).toBe(true);
     }

@@ -12,8 +12,9 @@ export interface LabPage {
   description: string;
   /**
    * The course's notes on what the page shows (docs/notes/*.md), as a URL: the shell links
-   * them beside the description. new URL('…/docs/notes/x.md', import.meta.url), so that Vite
-   * serves the file as it is in dev and copies it into a build.
+   * them beside the title. Imported as '…/docs/notes/x.md?url&no-inline', so that Vite serves
+   * the file as it is in dev and copies it into a build (never a data: URL, which a link
+   * cannot open).
    */
   notes?: string;
   /** The lecture's demos and other starting points; applying one remounts the page with its state. */

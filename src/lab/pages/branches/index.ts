@@ -10,6 +10,8 @@ import { presets } from './presets';
 import { branchMaterial, fullScreenQuad } from './shaders';
 import { BRANCHES_PAGE_SCHEMA, type BranchVariant } from './state';
 import { lectureCases, measureCosts } from './timing';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/10-shader-thinking.md?url&no-inline';
 
 /** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
 export const RENDERED_SIGNAL = 'branches';
@@ -75,7 +77,7 @@ export const page: LabPage = {
   id: 'branches',
   title: 'Branches',
   order: 7,
-  notes: new URL('../../../../docs/notes/10-shader-thinking.md', import.meta.url).href,
+  notes,
   description:
     "Thinking about shaders: the same little program runs over many pixels in lock-step, so where neighbours disagree about an if, they run both paths. if (x > .5) { big } else { small } against the same picture from built-ins (step, mix), and against a condition on a uniform, with each way's measured cost. On SwiftShader, a CPU that runs pixels in groups, both paths cost wherever a group disagrees.",
   presets,

@@ -13,6 +13,8 @@ import { freeTarget, libraryTarget } from './target';
 import { freeTemplate } from './template';
 import { createUniformPanel } from './uniformPanel';
 import { urlEdits } from './urlEdits';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/06-coordinates-normals.md?url&no-inline';
 
 /** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
 export const RENDERED_SIGNAL = 'editor';
@@ -90,7 +92,7 @@ export const page: LabPage = {
   id: 'editor',
   title: 'Shader editor',
   order: 9,
-  notes: new URL('../../../../docs/notes/06-coordinates-normals.md', import.meta.url).href,
+  notes,
   description:
     'Edit the library’s GLSL live, or write your own THREE.ShaderMaterial from the lecture’s template: errors show at their line, uniforms become controls, and the result exports as a module.',
   schemas: [{ owner: 'Shader editor', prefix: '', schema: EDITOR_SCHEMA }],

@@ -6,6 +6,8 @@ import { createSession } from './session';
 import { SHARE_MAX_LENGTH } from './shareLink';
 import { EXERCISES_SCHEMA } from './state';
 import { el } from './ui';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/README.md?url&no-inline';
 
 /** The page's signals: document.body.dataset.rendered = 'exercises' once a verdict is shown; dataset.graded = '<exercise>:pass|fail|error' after each check. */
 export const RENDERED_SIGNAL = 'exercises';
@@ -41,7 +43,7 @@ export const page: LabPage = {
   id: 'exercises',
   title: 'Exercises',
   order: 8,
-  notes: new URL('../../../../docs/notes/README.md', import.meta.url).href,
+  notes,
   description: 'Write the lecture’s shaders yourself: each exercise is graded against the library’s own material over several views, with a heat map of where yours differs and what the mistake looks like.',
   schemas: [{ owner: 'Exercises page', prefix: '', schema: EXERCISES_SCHEMA }],
   mount,

@@ -14,6 +14,8 @@ import { createOverlay } from './overlay';
 import { presets } from './presets';
 import { BACKGROUND, createStage } from './stage';
 import { LIGHTING_PAGE_SCHEMA } from './state';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/01-lighting-model.md?url&no-inline';
 
 const MATERIAL_PREFIX = 'm.';
 /** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame of a mount is drawn. */
@@ -90,7 +92,7 @@ export const page: LabPage = {
   id: 'lighting',
   title: 'Lighting',
   order: 1,
-  notes: new URL('../../../../docs/notes/01-lighting-model.md', import.meta.url).href,
+  notes,
   description:
     'The classic local lighting model — emissive + ambient + diffuse + specular — on the sphere test probe, next to three.js’s MeshPhongMaterial under the same lights (three divides by π, normalises its specular and has no ambient colour of its own: ours with brdf ‘three’ is its maths). Side by side on the sphere; View › layout also splits one picture with a divider, or adds a second camera. Drag to orbit.',
   presets,

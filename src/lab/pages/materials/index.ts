@@ -10,6 +10,8 @@ import { presets } from './presets';
 import { buildSection, type Section } from './sections';
 import { createMaterialsStage } from './stage';
 import { MATERIALS_PAGE_SCHEMA, usedOptions } from './state';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/04-full-model.md?url&no-inline';
 
 /** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
 export const RENDERED_SIGNAL = 'materials';
@@ -72,7 +74,7 @@ export const page: LabPage = {
   id: 'materials',
   title: 'Materials',
   order: 6,
-  notes: new URL('../../../../docs/notes/04-full-model.md', import.meta.url).href,
+  notes,
   description:
     "What does THREE actually do? One sphere, one light, one colour under a ShaderMaterial (ours), MeshPhongMaterial, MeshStandardMaterial and MeshPhysicalMaterial; the alternative workflow (metalness and roughness against c_s and p); and why normals go through the inverse transpose. three's lights are × π for its materials, which divide by π.",
   presets,

@@ -14,6 +14,8 @@ import { bindViewControls } from './viewBindings';
 import { presets } from './presets';
 import { createProbe, HOMES } from './probe';
 import { PROCEDURAL_PAGE_SCHEMA } from './state';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/11-stripes-aliasing.md?url&no-inline';
 
 const MATERIAL_PREFIX = 'm.';
 /** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame of a mount is drawn. */
@@ -111,7 +113,7 @@ export const page: LabPage = {
   id: 'procedural',
   title: 'Procedural',
   order: 3,
-  notes: new URL('../../../../docs/notes/11-stripes-aliasing.md', import.meta.url).href,
+  notes,
   description:
     'Stripes, checker, grid, dots and rings that stay anti-aliased magnified and minified: step, blur, fwidth, the exact box average and supersampling, side by side, with the error against the ground truth. Drag (or arrow keys) to orbit, wheel or + / − to zoom; drag the divider to compare.',
   presets,

@@ -17,6 +17,8 @@ import { Problems } from './problems';
 import { countLights, createProgramOverlay } from './programs';
 import { createStage } from './stage';
 import { SCENE_PAGE_SCHEMA } from './state';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/07-three-lights.md?url&no-inline';
 
 /** The page's "rendered" signal: document.body.dataset.rendered, set once the first frame with the models loaded is drawn. */
 export const RENDERED_SIGNAL = 'scene';
@@ -81,7 +83,7 @@ export const page: LabPage = {
   id: 'scene',
   title: 'Scene',
   order: 5,
-  notes: new URL('../../../../docs/notes/07-three-lights.md', import.meta.url).href,
+  notes,
   description:
     "The drop-in, demonstrated: glTF models (CC0, @pmndrs/assets) under three's five light kinds, with shadows and fog. Left, every mesh with three's MeshPhongMaterial; right, the same meshes converted to ours by convertToPhongModel. Add lights and watch the program counts.",
   presets,

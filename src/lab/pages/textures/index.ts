@@ -13,6 +13,8 @@ import { createProbes } from './probes';
 import { TEXTURES_PAGE_SCHEMA } from './state';
 import { setUvTransform } from './uvTransform';
 import { createTexturesView } from './view';
+// The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
+import notes from '../../../../docs/notes/08-image-textures.md?url&no-inline';
 
 const MATERIAL_PREFIX = 'm.';
 /** The page's "rendered" signal: document.body.dataset.rendered, set once a frame of a mount is drawn with its image loaded. */
@@ -116,7 +118,7 @@ export const page: LabPage = {
   id: 'textures',
   title: 'Textures',
   order: 2,
-  notes: new URL('../../../../docs/notes/08-image-textures.md', import.meta.url).href,
+  notes,
   description:
     'Image textures as the lecture explains them: the texture object carries the image, its mip-maps and the sampling parameters; the fragment shader knows how far the next pixel is and picks the level; a bias shifts it. Drag to orbit, drag the divider to compare, drop an image of yours on the view.',
   presets,
