@@ -78,6 +78,8 @@ async function rounds(page: BenchPage, cpu: () => Promise<number>, errors: Parti
     }
   };
   for (const v of live()) await guarded(v.key, () => page.call('sceneBenchFrames', { variant: v.key, frames: 0, warmup: WARMUP }));
+  // ours is timed with its programs for the scene, which compile in the background (lightLoop 'auto')
+  for (const v of live()) await guarded(v.key, () => page.call<string[]>('sceneBenchSettle', { variant: v.key }).then((p) => console.log(`${pass}: ${v.key} draws with ${p.join(', ') || 'three'}`)));
   const samples: Partial<Record<SceneVariant, SceneSamples>> = {};
   for (let round = 0; round < ROUNDS; round++) {
     for (const v of live()) {

@@ -142,6 +142,24 @@ function assign(s: State, variant: SceneVariant): void {
   s.current = variant;
 }
 
+/**
+ * Draws a variant, a frame every 20 ms, until every material of ours draws with its program
+ * for the scene (lightLoop 'auto' compiles it in the background) or 60 s have passed; returns
+ * the programs they draw with.
+ */
+export async function sceneBenchSettle(a: { variant: SceneVariant }): Promise<string[]> {
+  const s = must();
+  assign(s, a.variant);
+  const ours = (s.materials[a.variant] ?? []).filter((m): m is PhongModelMaterial => m instanceof PhongModelMaterial);
+  const start = performance.now();
+  do {
+    s.renderer.render(s.scene, s.camera);
+    sync(s);
+    await new Promise((resolve) => setTimeout(resolve, 20));
+  } while (ours.some((m) => m.lightProgram === 'general') && performance.now() - start < 60_000);
+  return [...new Set(ours.map((m) => m.lightProgram))];
+}
+
 /** Builds the renderer, the scene and both material sets; returns what was built. */
 export function sceneBenchSetup(a: { width: number; height: number }): SceneBenchSetup {
   if (state) sceneBenchDispose();
