@@ -1,21 +1,21 @@
 import type { PageContext } from '../../core/page';
-import type { Grader } from './grader';
-import { grade } from './grading';
-import type { Results } from './results';
-import type { Exercise } from './types';
+import type { Graded, Grader } from '../../../course/grader';
+import { grade, targetOf } from '../../../course/grading';
+import type { Results } from './resultsView';
 import type { Workspace } from './workspace';
+import type { ShaderPair } from '../../../course/format';
 
 export interface CheckerDeps {
   ctx: PageContext;
   grader: Grader;
   results: Results;
   ws: Workspace;
-  /** Problems of the page itself (the URL's), kept in the status line beside a compile error. */
+  /** Problems of the page itself (the URL's, a set refused), kept in the status line beside a compile error. */
   problems: readonly string[];
   /** The exercise shown, and whether the solution was put in the editors. */
-  current(): { ex: Exercise; solutionShown: boolean };
-  /** Written yourself and passed: mark it done. */
-  passed(id: string): void;
+  current(): { g: Graded; solutionShown: boolean };
+  /** Graded: an attempt to keep; `passed` when written yourself and passed. */
+  attempted(g: Graded, code: ShaderPair, passed: boolean): void;
   /** After every verdict (the page's rendered signal). */
   shown(): void;
 }
@@ -30,24 +30,34 @@ export function createChecker(d: CheckerDeps): { run(reveal: boolean): void; dis
   let shownTargets = '';
   let disposed = false;
 
-  const verdictFor = (ex: Exercise, solutionShown: boolean, reveal: boolean): string => {
-    if (shownTargets !== ex.id) {
-      d.results.setExercise(ex, d.grader.targetPictures(ex));
-      shownTargets = ex.id;
+  const verdictFor = (g: Graded, solutionShown: boolean, reveal: boolean): string => {
+    const { ex } = g;
+    const key = `${g.setKey}/${ex.id}`;
+    if (shownTargets !== key) {
+      const t = targetOf(d.grader, g);
+      d.results.setExercise(ex, t.ok ? t.pictures : null);
+      shownTargets = key;
     }
     const code = d.ws.code();
-    const outcome = grade(d.grader, ex, code);
+    const outcome = grade(d.grader, g, code);
+    const starter = code.vertex === ex.starter.vertex && code.fragment === ex.starter.fragment;
+    const copied = solutionShown && code.vertex === ex.solution.vertex && code.fragment === ex.solution.fragment;
+    if (outcome.kind === 'refused') {
+      d.results.showRefused(outcome.message);
+      d.ctx.report([...d.problems, outcome.message]);
+      return 'error';
+    }
     if (outcome.kind === 'error') {
       d.ws.showDiagnostics(outcome.failure, reveal);
-      d.results.showCompileError(outcome.failure);
+      d.results.showCompileError(outcome.failure, outcome.warnings);
       d.ctx.report([...d.problems, `${ex.title}: the ${outcome.failure.stage} shader does not compile — ${outcome.failure.diagnostics[0]?.message ?? outcome.failure.log}`]);
+      if (!starter && !copied) d.attempted(g, code, false);
       return 'error';
     }
     d.ws.showDiagnostics(null, false);
     d.results.showVerdict(outcome.verdict, outcome.pictures, outcome.diffs);
-    const copied = solutionShown && code.vertex === ex.solution.vertex && code.fragment === ex.solution.fragment;
     d.results.note(copied ? 'This is the solution you were shown: it is not marked as done until you write it yourself.' : '');
-    if (outcome.verdict.pass && !copied) d.passed(ex.id);
+    if (!starter && !copied) d.attempted(g, code, outcome.verdict.pass);
     d.ctx.report([...d.problems]);
     return outcome.verdict.pass ? 'pass' : 'fail';
   };
@@ -60,8 +70,8 @@ export function createChecker(d: CheckerDeps): { run(reveal: boolean): void; dis
       // Let the page paint "Checking…" first.
       window.setTimeout(() => {
         if (disposed || mine !== token) return;
-        const { ex, solutionShown } = d.current();
-        document.body.dataset.graded = `${ex.id}:${verdictFor(ex, solutionShown, reveal)}`;
+        const { g, solutionShown } = d.current();
+        document.body.dataset.graded = `${g.ex.id}:${verdictFor(g, solutionShown, reveal)}`;
         d.shown();
       }, 0);
     },

@@ -7,7 +7,7 @@ import { SHARE_MAX_LENGTH } from './shareLink';
 import { EXERCISES_SCHEMA } from './state';
 import { el } from './ui';
 
-/** The page's signals: document.body.dataset.rendered = 'exercises' once a verdict is shown; dataset.graded = '<exercise>:pass|fail|error' after each check. */
+/** The page's signals: document.body.dataset.rendered = 'exercises' once a verdict is shown; dataset.graded = '<exercise>:pass|fail|error' after each check (the code lives in src/course; this page is its user interface). */
 export const RENDERED_SIGNAL = 'exercises';
 
 function mount(ctx: PageContext): () => void {
@@ -28,7 +28,7 @@ function mount(ctx: PageContext): () => void {
   side.setAttribute('aria-label', 'Check results');
   page.append(work, side);
   ctx.viewport.append(page);
-  const session = createSession({ ctx, state, problems: [...state.problems], work, side, shown: () => signal.raise() });
+  const session = createSession({ ctx, state, problems: [...state.problems], page, work, side, shown: () => signal.raise() });
   void session.start(linkCode);
   return () => {
     session.dispose();
@@ -41,7 +41,7 @@ export const page: LabPage = {
   id: 'exercises',
   title: 'Exercises',
   order: 8,
-  description: 'Write the lecture’s shaders yourself: each exercise is graded against the library’s own material over several views, with a heat map of where yours differs and what the mistake looks like.',
+  description: 'Write the lecture’s shaders yourself, or a teacher’s set of exercises loaded from a file: each is graded over several views, with a heat map of where yours differs and what the mistake looks like, and your results can be exported.',
   schemas: [{ owner: 'Exercises page', prefix: '', schema: EXERCISES_SCHEMA }],
   mount,
 };

@@ -1,13 +1,17 @@
 import type { PageContext } from '../../core/page';
 import type { PageState } from '../../core/pageState';
+import type { ShaderPair } from '../../../course/format';
+import { Grader, type Graded } from '../../../course/grader';
+import { fromUrl, type Loaded } from '../../../course/load';
+import { loadProgress, saveProgress, setOf, withAttempt, withDraft, withPassed, type Progress } from '../../../course/progress';
+import { buildResults, RESULTS_FILE_NAME } from '../../../course/results';
+import { BUILT_IN_KEY } from '../../../course/sets';
+import { createCatalog } from './catalog';
 import { createChecker } from './checker';
-import { EXERCISES } from './data';
-import { Grader } from './grader';
 import { createExerciseList } from './list';
-import { loadProgress, saveProgress, withDraft, withPassed, type Progress } from './progress';
-import { createResults } from './results';
+import { createResults } from './resultsView';
+import { createSetControls } from './setLoader';
 import { decodeShare, encodeShare } from './shareLink';
-import type { Exercise, ShaderPair } from './types';
 import { createWorkspace, type Workspace } from './workspace';
 
 const AUTO_CHECK_MS = 800;
@@ -23,16 +27,17 @@ const storage = (): Storage | null => {
 export interface SessionDeps {
   ctx: PageContext;
   state: PageState;
-  /** The URL's problems; the link's, if refused, are added. */
+  /** The URL's problems; the link's and the set's, if refused, are added. */
   problems: string[];
+  page: HTMLElement;
   work: HTMLElement;
   side: HTMLElement;
   shown(): void;
 }
 
 /** Puts the exercise and the editors' code in the URL, copies the link and shows it (or says why not). */
-async function shareCode(ex: Exercise, ws: Workspace, saveUrl: (code: string) => void, gone: () => boolean): Promise<void> {
-  const encoded = await encodeShare({ exercise: ex.id, ...ws.code() });
+async function shareCode(id: string, ws: Workspace, saveUrl: (code: string) => void, gone: () => boolean): Promise<void> {
+  const encoded = await encodeShare({ exercise: id, ...ws.code() });
   if (gone()) return;
   if (!encoded.ok) return ws.shareResult(encoded.message, null);
   saveUrl(encoded.text);
@@ -41,35 +46,25 @@ async function shareCode(ex: Exercise, ws: Workspace, saveUrl: (code: string) =>
   ws.shareResult(copied ? 'Link copied: it opens this exercise with your code.' : 'Copy this link: it opens this exercise with your code.', link);
 }
 
-interface StartDeps {
-  ctx: PageContext;
-  state: PageState;
-  problems: string[];
-  load(id: string, code: ShaderPair): void;
-  loadSaved(id: string): void;
-  saveUrl(code: string): void;
-  gone(): boolean;
+function download(name: string, text: string): void {
+  const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  window.setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-/** Opens the link's exercise with its shared code, or — refused in words — the URL's exercise with the student's own. */
-async function startFromLink(linkCode: string, { ctx, state, problems, load, loadSaved, saveUrl, gone }: StartDeps): Promise<void> {
-  const fromState = state.values.ex as string;
-  if (!linkCode) return loadSaved(fromState);
-  const decoded = await decodeShare(linkCode);
-  if (gone()) return;
-  const shared = decoded.ok ? EXERCISES.find((e) => e.id === decoded.value.exercise) : undefined;
-  if (decoded.ok && shared) return load(shared.id, decoded.value);
-  problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
-  ctx.report(problems);
-  saveUrl('');
-  loadSaved(fromState);
-}
-
-/** One student at one exercise: the editors, the checks, hints, solution, progress and sharing. */
-export function createSession({ ctx, state, problems, work, side, shown }: SessionDeps) {
+/** One student at one exercise of one set: the editors, the checks, hints, solution, sets, progress, export and sharing. */
+export function createSession({ ctx, state, problems, page, work, side, shown }: SessionDeps) {
   const grader = new Grader();
-  let progress: Progress = loadProgress(storage());
-  let ex: Exercise = EXERCISES[0];
+  const catalog = createCatalog();
+  const loadedProgress = loadProgress(storage(), BUILT_IN_KEY);
+  if (loadedProgress.problem) problems.push(loadedProgress.problem);
+  let progress: Progress = loadedProgress.progress;
+  let g: Graded = catalog.first();
   let hintsShown = 0;
   let solutionShown = false;
   let mine: ShaderPair | null = null;
@@ -79,73 +74,136 @@ export function createSession({ ctx, state, problems, work, side, shown }: Sessi
   const keep = (next: Progress) => {
     progress = next;
     saveProgress(storage(), progress);
-    list.update(progress.passed, ex.id);
+    list.render(catalog.sets(), progress, g);
   };
   const saveUrl = (code: string) => {
-    state.set('ex', ex.id);
+    state.set('ex', g.ex.id);
     state.set('code', code);
     state.save();
   };
-  const setSolutionShown = (shown: boolean) => {
-    solutionShown = shown;
-    ws.setSolutionShown(shown);
+  const setSolutionShown = (on: boolean) => {
+    solutionShown = on;
+    ws.setSolutionShown(on);
   };
   const check = (reveal: boolean) => {
     window.clearTimeout(timer);
     checker.run(reveal);
   };
+  const draftOf = (x: Graded) => setOf(progress, x.setKey).drafts[x.ex.id] ?? x.ex.starter;
 
   const ws = createWorkspace(work, {
     check: () => check(true),
     edited: () => {
       delete document.body.dataset.graded; // the verdict shown is for the code before this edit
-      keep(withDraft(progress, ex.id, ws.code()));
+      keep(withDraft(progress, g.setKey, g.ex.id, ws.code()));
       if (state.values.code) saveUrl(''); // the link's code is no longer what is shown
       window.clearTimeout(timer);
       timer = window.setTimeout(() => check(false), AUTO_CHECK_MS);
     },
     hint: () => {
-      hintsShown = Math.min(ex.hints.length, hintsShown + 1);
-      ws.showHints(ex.hints.slice(0, hintsShown), ex.hints.length);
+      hintsShown = Math.min(g.ex.hints.length, hintsShown + 1);
+      ws.showHints(g.ex.hints.slice(0, hintsShown), g.ex.hints.length);
     },
     solution: () => {
       if (!solutionShown) mine = ws.code();
-      ws.setCode(solutionShown && mine ? mine : ex.solution);
+      ws.setCode(solutionShown && mine ? mine : g.ex.solution);
       setSolutionShown(!solutionShown);
       check(false);
     },
     reset: () => {
-      ws.setCode(ex.starter);
+      ws.setCode(g.ex.starter);
       setSolutionShown(false);
-      keep(withDraft(progress, ex.id, null));
+      keep(withDraft(progress, g.setKey, g.ex.id, null));
       check(false);
     },
-    share: () => void shareCode(ex, ws, saveUrl, () => disposed),
+    share: () => void shareCode(g.ex.id, ws, saveUrl, () => disposed),
   });
   const results = createResults(side);
-  const checker = createChecker({ ctx, grader, results, ws, problems, current: () => ({ ex, solutionShown }), passed: (id) => keep(withPassed(progress, id)), shown });
-  const list = createExerciseList(ctx.panel, EXERCISES, (id) => {
-    ex = EXERCISES.find((e) => e.id === id) ?? ex;
+  const checker = createChecker({
+    ctx,
+    grader,
+    results,
+    ws,
+    problems,
+    current: () => ({ g, solutionShown }),
+    attempted: (x, code, passed) => {
+      const next = withAttempt(progress, x.setKey, x.ex.id, code);
+      keep(passed ? withPassed(next, x.setKey, x.ex.id) : next);
+    },
+    shown,
+  });
+  const controls = createSetControls(ctx.panel, page, {
+    loaded: (l) => void accept(l, true),
+    exportResults: () => download(RESULTS_FILE_NAME, `${JSON.stringify(buildResults(catalog.sets(), progress), null, 2)}\n`),
+  });
+  const list = createExerciseList(ctx.panel, (setKey, id) => {
+    const next = catalog.find(id, setKey);
+    if (!next) return;
+    g = next;
     saveUrl('');
-    load(id, progress.drafts[id] ?? ex.starter);
+    open(next, draftOf(next));
   });
 
-  const load = (id: string, code: ShaderPair) => {
-    ex = EXERCISES.find((e) => e.id === id) ?? EXERCISES[0];
+  const open = (next: Graded, code: ShaderPair) => {
+    g = next;
     hintsShown = 0;
     mine = null;
-    ws.setExercise(ex, EXERCISES.indexOf(ex), EXERCISES.length);
-    ws.showHints([], ex.hints.length);
+    const pos = catalog.position(g);
+    ws.setExercise(g.ex, pos.index, pos.count, pos.title);
+    ws.showHints([], g.ex.hints.length);
     setSolutionShown(false);
     ws.setCode(code);
-    list.update(progress.passed, ex.id);
+    list.render(catalog.sets(), progress, g);
     check(false);
   };
-  const loadSaved = (id: string) => load(id, progress.drafts[id] ?? (EXERCISES.find((e) => e.id === id) ?? EXERCISES[0]).starter);
+
+  /** A set loaded (URL, file, drop): shown in the list (and opened at its first exercise when `openIt`), or refused in words. */
+  const accept = (l: Loaded, openIt: boolean): boolean => {
+    if (disposed) return false;
+    if (!l.ok) {
+      const head = `The exercise set ${l.source} was refused; the exercises already here keep working.`;
+      controls.say(head, l.errors, true);
+      problems.push(`${head} ${l.errors[0]}${l.errors.length > 1 ? ` (and ${l.errors.length - 1} more, listed in the panel)` : ''}`);
+      ctx.report(problems);
+      return false;
+    }
+    const key = /^https?:/.test(l.source) ? l.source : `file:${l.source}`;
+    catalog.add({ key, set: l.set, source: l.source });
+    controls.say(`Loaded “${l.set.title}”: ${l.set.exercises.length} exercise${l.set.exercises.length === 1 ? '' : 's'} from ${l.source}.`);
+    if (!openIt) return true;
+    const next: Graded = { setKey: key, ex: l.set.exercises[0] };
+    g = next;
+    saveUrl('');
+    open(next, draftOf(next));
+    return true;
+  };
+
+  /** The URL's set (fetched first), its exercise, with the link's shared code (checked first) or the student's own. */
+  const start = async (linkCode: string): Promise<void> => {
+    const wanted = state.values.ex as string;
+    const setUrl = state.values.set as string;
+    if (setUrl) {
+      const l = await fromUrl(setUrl, location.href);
+      if (disposed) return;
+      accept(l, false);
+    }
+    const found = catalog.find(wanted);
+    const fromState = found ?? catalog.first();
+    if (!found) problems.push(`ex=${JSON.stringify(wanted)}: no exercise of that id in the sets shown; the first one is shown instead.`);
+    ctx.report(problems);
+    if (!linkCode) return open(fromState, draftOf(fromState));
+    const decoded = await decodeShare(linkCode);
+    if (disposed) return;
+    const shared = decoded.ok ? catalog.find(decoded.value.exercise, fromState.setKey) : null;
+    if (decoded.ok && shared) return open(shared, decoded.value);
+    problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
+    ctx.report(problems);
+    saveUrl('');
+    open(fromState, draftOf(fromState));
+  };
 
   return {
-    /** The URL's exercise, with the shared code of its link (checked first) or the student's own. */
-    start: (linkCode: string) => startFromLink(linkCode, { ctx, state, problems, load, loadSaved, saveUrl, gone: () => disposed }),
+    start,
     dispose() {
       disposed = true;
       window.clearTimeout(timer);

@@ -1,4 +1,4 @@
-import type { ShaderPair } from './types';
+import type { ShaderPair } from '../../../course/format';
 
 /**
  * A shared exercise in the URL: `<version>.<base64url of the deflated JSON {ex, vertex, fragment}>`.

@@ -1,10 +1,11 @@
 import type { Schema } from '../../../params/schema';
-import { EXERCISES } from './data';
+import { BUILT_IN } from '../../../course/sets';
 import { SHARE_MAX_LENGTH } from './shareLink';
 
-/** The Exercises page's URL state: which exercise, and (in a shared link) the code. */
+/** The Exercises page's URL state: which exercise, a teacher's set to fetch, and (in a shared link) the code. */
 export const EXERCISES_SCHEMA = {
-  ex: { type: 'enum', values: EXERCISES.map((e) => e.id), default: EXERCISES[0].id, doc: 'The exercise shown.' },
+  ex: { type: 'text', default: BUILT_IN.exercises[0].id, maxLength: 64, doc: "The exercise shown (its id, in the built-in course or in the set loaded)." },
+  set: { type: 'text', default: '', maxLength: 2000, doc: "A teacher's exercise set to fetch and show: a URL, relative to the lab or absolute (docs/exercises.md)." },
   code: {
     type: 'text',
     default: '',

@@ -1,6 +1,6 @@
 import { createCodeEditor, type CodeEditor, type EditorDiagnostic } from '../../core/codeEditor';
-import type { CompileFailure } from './grader';
-import type { Exercise, ShaderPair } from './types';
+import type { CompileFailure } from '../../../course/grader';
+import type { Exercise, ShaderPair } from '../../../course/format';
 import { button, el } from './ui';
 
 export interface WorkspaceActions {
@@ -13,7 +13,7 @@ export interface WorkspaceActions {
 }
 
 export interface Workspace {
-  setExercise(ex: Exercise, index: number, count: number): void;
+  setExercise(ex: Exercise, index: number, count: number, setTitle: string): void;
   code(): ShaderPair;
   setCode(code: ShaderPair): void;
   showHints(hints: readonly string[], total: number): void;
@@ -70,8 +70,8 @@ export function createWorkspace(host: HTMLElement, actions: WorkspaceActions): W
   host.append(card, bar, shareBox, editorsBox);
 
   return {
-    setExercise(ex, index, count) {
-      kicker.textContent = `Exercise ${index + 1} of ${count} · lecture: “${ex.slide}”`;
+    setExercise(ex, index, count, setTitle) {
+      kicker.textContent = `${setTitle} · exercise ${index + 1} of ${count}${ex.section ? ` · lecture: “${ex.section}”` : ''}`;
       title.textContent = ex.title;
       statement.textContent = ex.statement;
       shareBox.hidden = true;

@@ -1,6 +1,6 @@
-import { BufferAttribute, Color, PerspectiveCamera, PlaneGeometry, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Texture } from 'three';
-import { checkerboardTexture, uvGridTexture } from '../../../index';
-import type { ExerciseView, GeometryName, TextureName } from './types';
+import { BoxGeometry, BufferAttribute, Color, PerspectiveCamera, PlaneGeometry, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Texture } from 'three';
+import { checkerboardTexture, uvGridTexture } from '../index';
+import type { ExerciseView, GeometryName, TextureName } from './format';
 
 // The exercises' probes. The knot and the bowl have few segments on purpose: a normal that
 // is not renormalised after interpolation shows between them.
@@ -32,6 +32,11 @@ export function createGeometry(name: GeometryName): BufferGeometry {
       return new SphereGeometry(1, 14, 9);
     case 'plane':
       return new PlaneGeometry(2, 2);
+    case 'sphere':
+      // smooth: for per-fragment lighting, where the coarse sphere is for Gouraud's facets
+      return new SphereGeometry(1, 48, 32);
+    case 'box':
+      return new BoxGeometry(1.3, 1.3, 1.3);
   }
 }
 

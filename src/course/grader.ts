@@ -1,10 +1,11 @@
 import { AmbientLight, DoubleSide, FrontSide, Mesh, Scene, ShaderMaterial, Vector3, WebGLRenderer, WebGLRenderTarget, type BufferGeometry, type Material, type Texture } from 'three';
-import { PatternMaterial, PhongModelMaterial, TextureMaterial } from '../../../index';
-import type { EditorDiagnostic } from '../../core/codeEditor';
-import { parseShaderLog, watchShaderErrors, withLineNumbers, type ShaderFailure } from '../../core/glslErrors';
+import { PatternMaterial, PhongModelMaterial, TextureMaterial, type PatternOptions, type PhongModelOptions, type TextureMaterialOptions } from '../index';
+import type { EditorDiagnostic } from '../lab/core/codeEditor';
+import { parseShaderLog, watchShaderErrors, withLineNumbers, type ShaderFailure } from '../lab/core/glslErrors';
 import type { Picture } from './compare';
+import type { Exercise, ExerciseView, ShaderPair, TextureName, UniformValue } from './format';
+import { resolveTarget, type ResolvedTarget } from './resolve';
 import { createCamera, createGeometry, createTextures } from './scene';
-import type { Exercise, ExerciseView, ShaderPair, TargetSpec, TextureName, UniformValue } from './types';
 
 /** Grading renders this many pixels a side per view: small, as CPU rasterisers are slow. */
 export const GRADE_SIZE = 128;
@@ -17,47 +18,57 @@ export interface CompileFailure {
 }
 export type ShaderResult = { ok: true; pictures: Picture[] } | { ok: false; failure: CompileFailure };
 
+/** An exercise as the grader keys its cache: the set it is from, and the exercise. */
+export interface Graded {
+  /** Unique per loaded set (two sets may both have an exercise "stripes"). */
+  setKey: string;
+  ex: Exercise;
+}
+
 /**
- * Draws an exercise's views off-screen: the target with the library's material, and any
- * ShaderMaterial code (yours, a known mistake's) on the same geometry and cameras, into an
- * RGBA8 target (three writes linear values to a render target, no output conversion, so
- * both sides are compared as the lecture's ShaderMaterial writes them). Targets and known
- * mistakes are drawn once per page and kept.
+ * Draws an exercise's views off-screen: the target (the library's material configured by the
+ * set's `target`, or the teacher's solution where there is none), and any ShaderMaterial code
+ * (yours, a known mistake's) on the same geometry, cameras and object transform, into an
+ * RGBA8 target (three writes linear values to a render target, no output conversion, so both
+ * sides are compared as the lecture's ShaderMaterial writes them). Targets and known mistakes
+ * are drawn once and kept.
  */
 export class Grader {
   readonly renderer: WebGLRenderer;
   private target = new WebGLRenderTarget(GRADE_SIZE, GRADE_SIZE);
   private textures: Record<TextureName, Texture> = createTextures();
   private geometries = new Map<string, BufferGeometry>();
-  private cache = new Map<string, Picture[]>();
+  private cache = new Map<string, ShaderResult>();
 
   constructor() {
     this.renderer = new WebGLRenderer({ canvas: document.createElement('canvas'), antialias: false });
     this.renderer.setClearColor(0x000000, 0);
   }
 
-  /** The target pictures, one per view. */
-  targetPictures(ex: Exercise): Picture[] {
-    const key = `${ex.id}/target`;
-    let pictures = this.cache.get(key);
-    if (!pictures) {
-      const materials = ex.views.map((v) => this.targetMaterial(ex.target(v)));
-      pictures = ex.views.map((v, i) => this.draw(ex, v, materials[i], ex.target(v)));
-      for (const m of materials) m.dispose();
-      this.cache.set(key, pictures);
+  /** The target pictures, one per view; a compile failure when the target is the solution and it does not compile. */
+  targetPictures(g: Graded): ShaderResult {
+    const key = `${g.setKey}/${g.ex.id}/target`;
+    let r = this.cache.get(key);
+    if (!r) {
+      const spec = g.ex.target;
+      if (!spec) r = this.shaderPictures(g.ex, g.ex.solution);
+      else {
+        const targets = g.ex.views.map((v) => resolveTarget(spec, v));
+        const materials = targets.map((t) => this.targetMaterial(t));
+        r = { ok: true, pictures: g.ex.views.map((v, i) => this.draw(g.ex, v, materials[i], targets[i].ambientLight)) };
+        for (const m of materials) m.dispose();
+      }
+      this.cache.set(key, r);
     }
-    return pictures;
+    return r;
   }
 
-  /** A known mistake's pictures (its code never changes: drawn once). */
-  mistakePictures(ex: Exercise, id: string, code: ShaderPair): Picture[] | null {
-    const key = `${ex.id}/${id}`;
-    if (!this.cache.has(key)) {
-      const r = this.shaderPictures(ex, code);
-      if (!r.ok) throw new Error(`exercise ${ex.id}: mistake ${id} does not compile: ${r.failure.log}`);
-      this.cache.set(key, r.pictures);
-    }
-    return this.cache.get(key) ?? null;
+  /** Known code's pictures (a mistake's, the solution's: it never changes, so it is drawn once). */
+  knownPictures(g: Graded, name: string, code: ShaderPair): ShaderResult {
+    const key = `${g.setKey}/${g.ex.id}/${name}`;
+    let r = this.cache.get(key);
+    if (!r) this.cache.set(key, (r = this.shaderPictures(g.ex, code)));
+    return r;
   }
 
   /** ShaderMaterial code drawn in every view, or its compile errors at the lines of the code given. */
@@ -88,15 +99,20 @@ export class Grader {
     }
   }
 
+  // Every shader may read `time` (seconds): 0 unless the view sets it, so grading is repeatable.
   private uniformsOf(view: ExerciseView): Record<string, { value: unknown }> {
     const value = (v: UniformValue): unknown => (typeof v === 'number' ? v : 'texture' in v ? this.textures[v.texture] : new Vector3(v[0], v[1], v[2]));
-    return Object.fromEntries(Object.entries(view.uniforms).map(([k, v]) => [k, { value: value(v) }]));
+    const out: Record<string, { value: unknown }> = { time: { value: 0 } };
+    for (const [k, v] of Object.entries(view.uniforms)) out[k] = { value: value(v) };
+    return out;
   }
 
-  private targetMaterial(spec: TargetSpec): Material {
-    if (spec.material === 'phong') return new PhongModelMaterial(spec.options);
-    if (spec.material === 'pattern') return new PatternMaterial(spec.options);
-    return new TextureMaterial({ ...spec.options, map: this.textures[spec.map] });
+  // A `{texture: name}` option is that texture.
+  private targetMaterial(t: ResolvedTarget): Material {
+    const options = Object.fromEntries(Object.entries(t.options).map(([k, v]) => [k, isTextureRef(v) ? this.textures[v.texture] : v]));
+    if (t.material === 'phong') return new PhongModelMaterial(options as PhongModelOptions);
+    if (t.material === 'pattern') return new PatternMaterial(options as PatternOptions);
+    return new TextureMaterial(options as TextureMaterialOptions);
   }
 
   private geometry(ex: Exercise): BufferGeometry {
@@ -105,14 +121,15 @@ export class Grader {
     return g;
   }
 
-  private draw(ex: Exercise, view: ExerciseView, material: Material, spec?: TargetSpec): Picture {
+  private draw(ex: Exercise, view: ExerciseView, material: Material, ambientLight?: readonly [number, number, number]): Picture {
     const scene = new Scene();
     const mesh = new Mesh(this.geometry(ex), material);
     if (view.rotation) mesh.rotation.set(...view.rotation);
+    if (view.scale) mesh.scale.set(...view.scale);
     scene.add(mesh);
-    if (spec?.material === 'phong' && spec.ambientLight) {
+    if (ambientLight) {
       const ambient = new AmbientLight(0xffffff, 1);
-      ambient.color.setRGB(...spec.ambientLight);
+      ambient.color.setRGB(...ambientLight);
       scene.add(ambient);
     }
     this.renderer.setRenderTarget(this.target);
@@ -136,3 +153,5 @@ export class Grader {
     this.renderer.forceContextLoss(); // free the context now: pages remount often
   }
 }
+
+const isTextureRef = (v: unknown): v is { texture: TextureName } => typeof v === 'object' && v !== null && !Array.isArray(v) && Object.keys(v).length === 1 && 'texture' in v;

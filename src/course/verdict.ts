@@ -23,6 +23,8 @@ export interface Verdict {
   diagnosis: string[];
   /** The known mistake recognised, if any. */
   mistake?: string;
+  /** Said whether or not it passes (a uniform that reads 0). */
+  warnings: string[];
 }
 
 export interface VerdictInput {
@@ -33,23 +35,32 @@ export interface VerdictInput {
   mistakes: readonly { id: string; message: string; diffs: readonly Difference[] }[];
   /** Whether your pictures are one flat colour while the targets are not. */
   flat: boolean;
+  /** The set's rules your source breaks (each fails the check, however it renders). */
+  rules?: readonly string[];
+  /** Remarks on the source that do not fail it (a uniform no view sets). */
+  warnings?: readonly string[];
 }
 
 const worst = (diffs: readonly Difference[]) => diffs.reduce((m, d) => Math.max(m, d.p99), 0);
+const meanOf = (diffs: readonly Difference[]) => diffs.reduce((s, d) => s + d.mean, 0) / Math.max(1, diffs.length);
 
 /** The verdict, and a diagnosis: a recognised mistake first, then what the error pattern says. */
 export function judge(input: VerdictInput): Verdict {
   const views = input.target.map((d, i) => ({ label: input.labels[i], p99: d.p99, max: d.max, pass: d.p99 <= PASS_P99 }));
-  const pass = views.every((v) => v.pass);
+  const rules = [...(input.rules ?? [])];
+  const warnings = [...(input.warnings ?? [])];
+  const looksRight = views.every((v) => v.pass);
   const p99 = worst(input.target);
   const max = input.target.reduce((m, d) => Math.max(m, d.max), 0);
-  if (pass) {
-    return { pass, views, diagnosis: [], summary: `p99 ${p99}/255 ≤ ${PASS_P99}/255 in all ${views.length} views · worst pixel ${max}/255` };
+  if (looksRight && !rules.length) {
+    return { pass: true, views, diagnosis: [], warnings, summary: `p99 ${p99}/255 ≤ ${PASS_P99}/255 in all ${views.length} views · worst pixel ${max}/255` };
   }
+  if (looksRight) return { pass: false, views, diagnosis: rules, warnings, summary: `The pictures match (p99 ${p99}/255), but the code breaks the exercise's rules` };
   const summary = `p99 ${p99}/255, pass needs ≤ ${PASS_P99}/255 in every view · worst pixel ${max}/255`;
-  const matches = input.mistakes.filter((m) => worst(m.diffs) <= MISTAKE_P99).sort((a, b) => worst(a.diffs) - worst(b.diffs));
-  if (matches.length) return { pass, views, summary, diagnosis: [matches[0].message], mistake: matches[0].id };
-  return { pass, views, summary, diagnosis: patternRemarks(input, views) };
+  // The closest known mistake: by its worst view, then by its mean error (renders of two mistakes can tie on p99).
+  const matches = input.mistakes.filter((m) => worst(m.diffs) <= MISTAKE_P99).sort((a, b) => worst(a.diffs) - worst(b.diffs) || meanOf(a.diffs) - meanOf(b.diffs));
+  if (matches.length) return { pass: false, views, summary, warnings, diagnosis: [...rules, matches[0].message], mistake: matches[0].id };
+  return { pass: false, views, summary, warnings, diagnosis: [...rules, ...patternRemarks(input, views)] };
 }
 
 // No known mistake matched: say what the error looks like.

@@ -1,0 +1,51 @@
+import { compare, distinctColours, type Difference, type Picture } from './compare';
+import type { ShaderPair } from './format';
+import type { CompileFailure, Graded, Grader } from './grader';
+import { guardStudentCode } from './guardHook';
+import { brokenRules, unsetUniforms } from './source';
+import { judge, PASS_P99, type Verdict } from './verdict';
+
+export type Outcome =
+  | { kind: 'error'; failure: CompileFailure; warnings: string[] }
+  /** The code was not run (the guard refused it), or the set's own target cannot be drawn. */
+  | { kind: 'refused'; message: string }
+  | { kind: 'verdict'; verdict: Verdict; pictures: Picture[]; diffs: Difference[] };
+
+/** One colour over the whole object (two stripes' colours are not "flat"). */
+const flatPictures = (pictures: Picture[]) => pictures.every((p) => distinctColours(p, 2) <= 1);
+
+/** The target's pictures, or why the set's exercise cannot be graded (its solution does not compile). */
+export function targetOf(grader: Grader, g: Graded): { ok: true; pictures: Picture[] } | { ok: false; message: string } {
+  const t = grader.targetPictures(g);
+  if (t.ok) return t;
+  const d = t.failure.diagnostics[0];
+  return { ok: false, message: `exercise ${g.ex.id}: its solution's ${t.failure.stage} shader does not compile${d ? ` (line ${d.line}: ${d.message})` : `: ${t.failure.log}`}, so it cannot be the target` };
+}
+
+/**
+ * Grades code for an exercise: the set's rules on the source, then the code drawn in every
+ * view against the target; when it fails, also against every known mistake's rendering, so
+ * the verdict can name the mistake it is.
+ */
+export function grade(grader: Grader, g: Graded, submitted: ShaderPair): Outcome {
+  const guarded = guardStudentCode(submitted);
+  if (!guarded.ok) return { kind: 'refused', message: guarded.message };
+  const code = guarded.code;
+  const { ex } = g;
+  const warnings = unsetUniforms(code, ex.views);
+  const r = grader.shaderPictures(ex, code);
+  if (!r.ok) return { kind: 'error', failure: r.failure, warnings };
+  const targets = targetOf(grader, g);
+  if (!targets.ok) return { kind: 'refused', message: targets.message };
+  const diffs = r.pictures.map((p, i) => compare(p, targets.pictures[i]));
+  const rules = brokenRules(ex.rules, code);
+  const looksRight = diffs.every((d) => d.p99 <= PASS_P99);
+  const mistakes = looksRight
+    ? []
+    : ex.mistakes.flatMap((m) => {
+        const known = grader.knownPictures(g, `mistake:${m.id}`, m.code);
+        return known.ok ? [{ id: m.id, message: m.message, diffs: r.pictures.map((p, i) => compare(p, known.pictures[i])) }] : [];
+      });
+  const verdict = judge({ labels: ex.views.map((v) => v.label), target: diffs, mistakes, flat: flatPictures(r.pictures) && !flatPictures(targets.pictures), rules, warnings });
+  return { kind: 'verdict', verdict, pictures: r.pictures, diffs };
+}
