@@ -11,11 +11,15 @@ import { REPO_ROOT, startBrowserServer, startViteServer } from '../browser/serve
 import type { LabPage } from '../../src/lab/core/page';
 import { describeDemos, describeOptions } from './flags';
 import { renderRequest } from './renderRequest';
+import { checkExercisesFile } from './exercisesCheck';
 
 const USAGE = `usage: npm run cli -- <command>
   render <page> [--demo id] [--option value …] [--out file.png] [--width 1280] [--height 800]
                         render a lab page's view to a PNG: the demo's state, then the flags over it
   options [page]        list a page's options (the flags of render) and demos; every page without one
+  exercises check <file>
+                        validate an exercise set, then grade it: each solution must pass, each
+                        starter and mistake must fail (a mistake with its own message)
   serve                 serve the lab (same as npm start)
   bench [name …]        run benchmarks (same as npm run bench)`;
 
@@ -63,10 +67,24 @@ async function render(pages: LabPage[], baseURL: string, args: string[]): Promis
   }
 }
 
+async function exercises(args: string[]): Promise<number> {
+  const [sub, file, ...extra] = args;
+  if (sub !== 'check' || !file || extra.length) throw new CliError('usage: npm run cli -- exercises check <file>');
+  const { server, url } = await startViteServer();
+  try {
+    const r = await checkExercisesFile(file, url);
+    (r.code === 0 ? console.log : console.error)(r.lines.join('\n'));
+    return r.code;
+  } finally {
+    await server.close();
+  }
+}
+
 async function main(argv: string[]): Promise<number> {
   const [command, ...args] = argv;
   if (command === 'serve') return run('npx', ['vite', '--config', 'vite.lab.config.ts']);
   if (command === 'bench') return run('npx', ['tsx', 'bench/run.ts', ...args]);
+  if (command === 'exercises') return exercises(args);
   if (command !== 'render' && command !== 'options') {
     const help = command === undefined || command === '--help' || command === 'help';
     (help ? console.log : console.error)(USAGE);
