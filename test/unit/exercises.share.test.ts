@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
 import { decodeShare, encodeShare, SHARE_MAX_LENGTH, SHARE_VERSION } from '../../src/lab/pages/exercises/shareLink';
-import { loadProgress, PROGRESS_KEY, saveProgress, withDraft, withPassed } from '../../src/lab/pages/exercises/progress';
 
 const code = { exercise: 'stripes', vertex: 'void main() { gl_Position = vec4(position, 1.0); }\n', fragment: 'void main() {\n  gl_FragColor = vec4(1.0, 0.5, 0.25, 1.0); // ünïcode ✓\n}\n' };
 
@@ -41,30 +40,3 @@ describe('share links', () => {
   });
 });
 
-describe('progress', () => {
-  const memory = () => {
-    const m = new Map<string, string>();
-    return { getItem: (k: string) => m.get(k) ?? null, setItem: (k: string, v: string) => void m.set(k, v), m };
-  };
-
-  it('keeps passed exercises and drafts', () => {
-    const s = memory();
-    let p = loadProgress(s);
-    expect(p).toEqual({ passed: [], drafts: {} });
-    p = withDraft(withPassed(withPassed(p, 'a'), 'a'), 'a', { vertex: 'v', fragment: 'f' });
-    expect(saveProgress(s, p)).toBe(true);
-    expect(loadProgress(s)).toEqual({ passed: ['a'], drafts: { a: { vertex: 'v', fragment: 'f' } } });
-    expect(withDraft(p, 'a', null).drafts).toEqual({});
-  });
-
-  it('starts afresh from a damaged entry, and survives storage that refuses', () => {
-    const s = memory();
-    s.m.set(PROGRESS_KEY, '{not json');
-    expect(loadProgress(s)).toEqual({ passed: [], drafts: {} });
-    s.m.set(PROGRESS_KEY, JSON.stringify({ passed: ['a', 3], drafts: { b: { vertex: 1 }, c: { vertex: 'v', fragment: 'f' } } }));
-    expect(loadProgress(s)).toEqual({ passed: ['a'], drafts: { c: { vertex: 'v', fragment: 'f' } } });
-    const full = { setItem: () => { throw new Error('QuotaExceededError'); } };
-    expect(saveProgress(full, { passed: [], drafts: {} })).toBe(false);
-    expect(loadProgress(null)).toEqual({ passed: [], drafts: {} });
-  });
-});

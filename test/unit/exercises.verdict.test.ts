@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { compare, distinctColours, percentile, type Picture } from '../../src/lab/pages/exercises/compare';
+import { compare, distinctColours, percentile, type Picture } from '../../src/course/compare';
 import { heatColour } from '../../src/lab/pages/exercises/heatmap';
-import { judge, PASS_P99 } from '../../src/lab/pages/exercises/verdict';
+import { judge, PASS_P99 } from '../../src/course/verdict';
 
 // Pictures made by hand, so every expected number is counted here, not computed by the code under test.
 
@@ -92,12 +92,28 @@ describe('judge', () => {
 });
 
 describe('the heat map', () => {
-  it('is dim within the pass measure and brightens with the error', () => {
+  it('tells exact pixels, 1/255 and 100/255 apart, and brightens with the error up to 255/255 (no saturation at 64/255)', () => {
     const luma = (c: readonly number[]) => c[0] + c[1] + c[2];
-    expect(heatColour(-1, 2)).not.toEqual(heatColour(0, 2));
-    expect(heatColour(0, 2)).toEqual(heatColour(2, 2));
-    const ramp = [3, 8, 16, 32, 64, 255].map((e) => luma(heatColour(e, 2)));
-    for (let i = 1; i < ramp.length; i++) expect(ramp[i]).toBeGreaterThanOrEqual(ramp[i - 1]);
-    expect(heatColour(64, 2)).toEqual(heatColour(255, 2));
+    const far = (a: readonly number[], b: readonly number[]) => Math.max(...a.map((x, i) => Math.abs(x - b[i])));
+    expect(heatColour(-1)).not.toEqual(heatColour(0));
+    expect(far(heatColour(0), heatColour(1))).toBeGreaterThanOrEqual(20);
+    expect(far(heatColour(1), heatColour(100))).toBeGreaterThanOrEqual(150);
+    const ramp = [1, 3, 8, 16, 32, 64, 128, 255].map((e) => luma(heatColour(e)));
+    for (let i = 1; i < ramp.length; i++) expect(ramp[i]).toBeGreaterThan(ramp[i - 1]);
+    expect(far(heatColour(64), heatColour(255))).toBeGreaterThanOrEqual(40);
+  });
+});
+
+describe('judge, with the set’s rules and warnings', () => {
+  const same = compare(picture([50, 60, 70]), picture([50, 60, 70]));
+  it('fails a picture that matches when the code breaks a rule, and says the rule', () => {
+    const v = judge({ labels: ['a', 'b'], target: [same, same], mistakes: [], flat: false, rules: ['no if here'], warnings: ['uniform x'] });
+    expect(v.pass).toBe(false);
+    expect(v.diagnosis).toEqual(['no if here']);
+    expect(v.warnings).toEqual(['uniform x']);
+  });
+  it('two stripes’ colours are not called one flat colour by the grader (flat means exactly one colour)', () => {
+    // grading.ts: flat when distinctColours(p, 2) <= 1
+    expect(distinctColours(picture([1, 2, 3], (i) => (i % 2 ? [9, 9, 9, 255] : null)), 2)).toBe(2);
   });
 });
