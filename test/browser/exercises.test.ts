@@ -1,9 +1,11 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { openLab } from './harness/page';
-import { EXERCISES } from '../../src/lab/pages/exercises/data';
+import { BUILT_IN } from '../../src/course/sets';
 import { encodeShare, SHARE_MAX_LENGTH } from '../../src/lab/pages/exercises/shareLink';
-import type { ShaderPair } from '../../src/lab/pages/exercises/types';
+import type { ShaderPair } from '../../src/course/format';
+
+const EXERCISES = BUILT_IN.exercises;
 
 // The Exercises page, end to end in headless Chromium: every exercise's reference solution
 // passes against the library's material, its starter fails, and every known mistake fails

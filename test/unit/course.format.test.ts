@@ -149,3 +149,25 @@ describe('source checks', () => {
     ]);
   });
 });
+
+describe('the JSON Schema file', () => {
+  const schema = JSON.parse(readFileSync('src/course/exercises.schema.json', 'utf8'));
+  it('names the same fields, required fields, geometries and textures as the validator', async () => {
+    const { GEOMETRIES, TEXTURES, SET_FORMAT } = await import('../../src/course/format');
+    const ex = schema.$defs.exercise;
+    expect(schema.properties.format.const).toBe(SET_FORMAT);
+    expect(ex.properties.geometry.enum).toEqual([...GEOMETRIES]);
+    expect(schema.$defs.texture.enum).toEqual([...TEXTURES]);
+    // each field the schema allows is accepted by the validator (and an extra one is not)
+    const base = clone().exercises[0];
+    for (const key of Object.keys(ex.properties)) expect(key in base || ['section', 'doubleSided', 'vertexColors', 'hints', 'mistakes', 'target', 'rules'].includes(key), key).toBe(true);
+    for (const key of ex.required) {
+      const s = clone();
+      delete s.exercises[0][key];
+      expect(refusal(s)).toBe(`exercises[0].${key}: missing; this field is required`);
+    }
+    const s = clone();
+    s.exercises[0].colour = 1;
+    expect(refusal(s)).toMatch(new RegExp(`unknown field "colour"; allowed: ${Object.keys(ex.properties).join(', ')}$`));
+  });
+});
