@@ -6,6 +6,7 @@ import type { Picture } from './compare';
 import type { Exercise, ExerciseView, ShaderPair, TextureName, UniformValue } from './format';
 import { resolveTarget, type ResolvedTarget } from './resolve';
 import { createCamera, createGeometry, createTextures } from './scene';
+import { placeSyntaxErrors } from './syntaxLines';
 
 /** Grading renders this many pixels a side per view: small, as CPU rasterisers are slow. */
 export const GRADE_SIZE = 128;
@@ -90,7 +91,11 @@ export class Grader {
         for (const [k, u] of Object.entries(this.uniformsOf(view))) uniforms[k].value = u.value;
         pictures.push(this.draw(ex, view, material));
         const f = failure as ShaderFailure | null; // set by the callback during draw()
-        if (f) return { ok: false, failure: { stage: f.stage, log: f.log, diagnostics: parseShaderLog(f.log, { lineCount: (f.stage === 'vertex' ? code.vertex : code.fragment).split('\n').length }) } };
+        if (f) {
+          const source = f.stage === 'vertex' ? code.vertex : code.fragment;
+          const parsed = parseShaderLog(f.log, { lineCount: source.split('\n').length });
+          return { ok: false, failure: { stage: f.stage, log: f.log, diagnostics: f.stage === 'link' ? parsed : placeSyntaxErrors(parsed, source) } };
+        }
       }
       return { ok: true, pictures };
     } finally {
