@@ -1,4 +1,5 @@
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -158,7 +159,9 @@ describe('progress and results', () => {
     expect(await graded(page, ex.id)).toBe('pass');
     const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Export results' }).click()]);
     expect(download.suggestedFilename()).toBe('shading-lab-results.json');
-    const file = JSON.parse(readFileSync(await download.path(), 'utf8'));
+    const saved = join(mkdtempSync(join(tmpdir(), 'shading-lab-results-')), 'results.json');
+    await download.saveAs(saved);
+    const file = JSON.parse(readFileSync(saved, 'utf8'));
     expect(Object.keys(file)).toEqual(['format', 'exercises']);
     expect(file.format).toBe('shading-lab-results/1');
     const mine = file.exercises.find((e: { id: string }) => e.id === ex.id);
@@ -181,5 +184,22 @@ describe('progress and results', () => {
     expect(await graded(page, ex.id)).toBe('fail');
     expect(await text(page, '.lab-status')).toContain('Your saved exercise progress could not be read (it is not valid JSON); it was set aside');
     expect(await page.evaluate(() => localStorage.getItem('shading-lab.exercises.v2.unreadable'))).toBe('{broken');
+  });
+});
+
+describe('a set whose solution does not compile', () => {
+  it('is refused on loading, naming the exercise, the stage and the line', async () => {
+    const lab = await openLab('#/exercises');
+    try {
+      const broken = JSON.parse(DOCS_SET);
+      broken.exercises[1].solution.fragment = broken.exercises[1].solution.fragment.replace('mix(colorA, colorB, odd)', 'mix(colorA, colorB, nothing)');
+      await serve(lab.page, 'teacher/broken.json', JSON.stringify(broken));
+      await go(lab.page, '#/exercises?set=teacher/broken.json');
+      await graded(lab.page, BUILT_IN.exercises[0].id);
+      expect(await text(lab.page, '.ex-set-message')).toMatch(/exercises\[1\]\.solution\.fragment does not compile \(line 9: .*nothing/);
+      expect(await lab.page.locator(`.ex-item[data-exercise="${docsSet.exercises[1].id}"]`).count()).toBe(0);
+    } finally {
+      await lab.close();
+    }
   });
 });

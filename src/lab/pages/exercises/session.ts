@@ -3,6 +3,7 @@ import type { PageState } from '../../core/pageState';
 import type { ShaderPair } from '../../../course/format';
 import { Grader, type Graded } from '../../../course/grader';
 import { fromUrl, type Loaded } from '../../../course/load';
+import { solutionFaults } from '../../../course/solutions';
 import { loadProgress, saveProgress, setOf, withAttempt, withDraft, withPassed, type Progress } from '../../../course/progress';
 import { buildResults, RESULTS_FILE_NAME } from '../../../course/results';
 import { BUILT_IN_KEY } from '../../../course/sets';
@@ -158,8 +159,11 @@ export function createSession({ ctx, state, problems, page, work, side, shown }:
   };
 
   /** A set loaded (URL, file, drop): shown in the list (and opened at its first exercise when `openIt`), or refused in words. */
-  const accept = (l: Loaded, openIt: boolean): boolean => {
+  const accept = (given: Loaded, openIt: boolean): boolean => {
     if (disposed) return false;
+    const keyOf = (source: string) => (/^https?:/.test(source) ? source : `file:${source}`);
+    const faults = given.ok ? solutionFaults(grader, given.set, keyOf(given.source)) : [];
+    const l: Loaded = given.ok && faults.length ? { ok: false, source: given.source, errors: faults } : given;
     if (!l.ok) {
       const head = `The exercise set ${l.source} was refused; the exercises already here keep working.`;
       controls.say(head, l.errors, true);
@@ -167,7 +171,7 @@ export function createSession({ ctx, state, problems, page, work, side, shown }:
       ctx.report(problems);
       return false;
     }
-    const key = /^https?:/.test(l.source) ? l.source : `file:${l.source}`;
+    const key = keyOf(l.source);
     catalog.add({ key, set: l.set, source: l.source });
     controls.say(`Loaded “${l.set.title}”: ${l.set.exercises.length} exercise${l.set.exercises.length === 1 ? '' : 's'} from ${l.source}.`);
     if (!openIt) return true;

@@ -1,0 +1,16 @@
+import type { ExerciseSet } from './format';
+import type { Grader } from './grader';
+
+/**
+ * Each exercise's solution that does not compile, as a fault of the file (path, line,
+ * message): a set with one is refused on loading, before a student meets it.
+ */
+export function solutionFaults(grader: Grader, set: ExerciseSet, setKey: string): string[] {
+  return set.exercises.flatMap((ex, i) => {
+    const r = grader.knownPictures({ setKey, ex }, 'solution', ex.solution);
+    if (r.ok) return [];
+    const d = r.failure.diagnostics[0];
+    const where = r.failure.stage === 'link' ? 'does not link' : `.${r.failure.stage} does not compile`;
+    return [`exercises[${i}].solution${where}${d ? ` (line ${d.line}: ${d.message})` : `: ${r.failure.log}`}`];
+  });
+}
