@@ -193,10 +193,11 @@ describe('a set whose solution does not compile', () => {
     try {
       const broken = JSON.parse(DOCS_SET);
       broken.exercises[1].solution.fragment = broken.exercises[1].solution.fragment.replace('mix(colorA, colorB, odd)', 'mix(colorA, colorB, nothing)');
+      const line = broken.exercises[1].solution.fragment.split('\n').findIndex((l: string) => l.includes('nothing')) + 1;
       await serve(lab.page, 'teacher/broken.json', JSON.stringify(broken));
       await go(lab.page, '#/exercises?set=teacher/broken.json');
       await graded(lab.page, BUILT_IN.exercises[0].id);
-      expect(await text(lab.page, '.ex-set-message')).toMatch(/exercises\[1\]\.solution\.fragment does not compile \(line 9: .*nothing/);
+      expect(await text(lab.page, '.ex-set-message')).toMatch(new RegExp(`exercises\\[1\\]\\.solution\\.fragment does not compile \\(line ${line}: 'nothing' : undeclared identifier\\)`));
       expect(await lab.page.locator(`.ex-item[data-exercise="${docsSet.exercises[1].id}"]`).count()).toBe(0);
     } finally {
       await lab.close();
