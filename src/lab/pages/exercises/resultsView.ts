@@ -94,7 +94,7 @@ function modeControls(changed: () => void) {
   amount.max = '1';
   amount.step = '0.01';
   amount.value = '0.5';
-  amount.setAttribute('aria-label', 'Slide position or onion-skin opacity');
+  amount.setAttribute('aria-label', 'Where the slide splits, or how opaque the onion skin is');
   amount.addEventListener('input', changed);
   box.append(amount);
   return { box, mode: () => mode, amount: () => Number(amount.value) };
