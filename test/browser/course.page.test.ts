@@ -7,6 +7,7 @@ import { BUILT_IN } from '../../src/course/sets';
 import type { ShaderPair } from '../../src/course/format';
 import { REPO_ROOT } from '../../tools/browser/server';
 import { openLab } from './harness/page';
+import { encodeShare } from '../../src/lab/pages/exercises/shareLink';
 
 // The Exercises page with teachers' sets: loaded from ?set=<url>, from the file input and by
 // drag and drop; refused in words that name the field (the built-in exercises keep working);
@@ -65,6 +66,16 @@ describe('a teacher’s set', () => {
     // the built-in course is still listed
     expect(await page.locator(`.ex-item[data-exercise="${BUILT_IN.exercises[0].id}"]`).count()).toBe(1);
     expect(lab.errors).toEqual([]);
+  });
+
+  it('a share link (code=) opens a loaded set’s exercise with its code', async () => {
+    const { page } = lab;
+    const ex = docsSet.exercises[0];
+    const encoded = await encodeShare({ exercise: ex.id, ...ex.mistakes[0].code });
+    if (!encoded.ok) throw new Error(encoded.message);
+    await go(page, `#/exercises?set=teacher/normals.json&ex=${ex.id}&code=${encoded.text}`);
+    expect(await graded(page, ex.id)).toBe('fail');
+    expect(await text(page, '.ex-diagnosis')).toContain(ex.mistakes[0].message);
   });
 
   it('a forbidden if fails however right the picture, with the rule’s message and line', async () => {
