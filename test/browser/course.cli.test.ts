@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { REPO_ROOT } from '../../tools/browser/server';
+import { BUILT_IN } from '../../src/course/sets';
 
 const TSX = join(REPO_ROOT, 'node_modules', '.bin', 'tsx');
 const CLI_TIMEOUT_MS = 420_000;
@@ -27,10 +28,11 @@ function check(file: string): Promise<{ code: number; out: string }> {
 const lineOf = (out: string, start: string) => out.split('\n').find((l) => l.includes(start)) ?? `(no line "${start}")`;
 
 describe('npm run cli -- exercises check', () => {
-  it('holds for every check of the built-in set, with the diagnoses the issue asked for', async () => {
-    const r = await check('src/course/sets/lecture.json');
+  it('holds for every check of the built-in course, with the diagnoses the issue asked for', async () => {
+    // the whole built-in course: lecture.json and every exercise file of src/course/sets/extra/
+    const r = await check('built-in');
     expect(r.code, r.out).toBe(0);
-    const set = JSON.parse(readFileSync(join(REPO_ROOT, 'src/course/sets/lecture.json'), 'utf8')) as { exercises: { id: string; mistakes: { id: string; message: string }[] }[] };
+    const set = BUILT_IN;
     const checks = set.exercises.reduce((n, e) => n + 2 + e.mistakes.length, 0);
     expect(r.out).toContain(`all ${checks} checks hold`);
     expect(r.out).not.toContain('FAIL');

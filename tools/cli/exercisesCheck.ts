@@ -2,11 +2,15 @@ import { readFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 import type { CheckLine } from '../../src/course/checkSet';
 import { parseSet } from '../../src/course/validate';
+import { builtInSet } from './builtInSet';
 import { startBrowserServer } from '../browser/server';
 
 // `npm run cli -- exercises check <file>`: the set is validated here (the same validation
 // as the lab's), then graded in headless Chromium by the course's grader (tools/cli/check/).
 // Exit code 0: every check holds; 1: a check failed; 2: the file is refused.
+
+/** Not a file: the whole built-in course (lecture.json and extra/). */
+export const BUILT_IN_NAME = 'built-in';
 
 export interface CheckOutcome {
   code: number;
@@ -14,13 +18,15 @@ export interface CheckOutcome {
 }
 
 export async function checkExercisesFile(file: string, baseURL: string): Promise<CheckOutcome> {
-  let text: string;
-  try {
-    text = readFileSync(file, 'utf8');
-  } catch (e) {
-    return { code: 2, lines: [`exercises check: cannot read ${file}: ${(e as Error).message}`] };
+  let parsed: ReturnType<typeof parseSet>;
+  if (file === BUILT_IN_NAME) parsed = builtInSet();
+  else {
+    try {
+      parsed = parseSet(readFileSync(file, 'utf8'));
+    } catch (e) {
+      return { code: 2, lines: [`exercises check: cannot read ${file}: ${(e as Error).message}`] };
+    }
   }
-  const parsed = parseSet(text);
   if (!parsed.ok) return { code: 2, lines: [`exercises check: ${file} is refused:`, ...parsed.errors.map((e) => `  ${e}`)] };
   const set = parsed.value;
   const server = await startBrowserServer();

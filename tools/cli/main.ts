@@ -17,9 +17,10 @@ const USAGE = `usage: npm run cli -- <command>
   render <page> [--demo id] [--option value …] [--out file.png] [--width 1280] [--height 800]
                         render a lab page's view to a PNG: the demo's state, then the flags over it
   options [page]        list a page's options (the flags of render) and demos; every page without one
-  exercises check <file>
+  exercises check <file | built-in>
                         validate an exercise set, then grade it: each solution must pass, each
-                        starter and mistake must fail (a mistake with its own message)
+                        starter and mistake must fail (a mistake with its own message);
+                        built-in: the lab's own course (src/course/sets, extra/ included)
   serve                 serve the lab (same as npm start)
   bench [name …]        run benchmarks (same as npm run bench)`;
 
@@ -69,7 +70,7 @@ async function render(pages: LabPage[], baseURL: string, args: string[]): Promis
 
 async function exercises(args: string[]): Promise<number> {
   const [sub, file, ...extra] = args;
-  if (sub !== 'check' || !file || extra.length) throw new CliError('usage: npm run cli -- exercises check <file>');
+  if (sub !== 'check' || !file || extra.length) throw new CliError('usage: npm run cli -- exercises check <file | built-in>');
   const { server, url } = await startViteServer();
   try {
     const r = await checkExercisesFile(file, url);
