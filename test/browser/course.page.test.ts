@@ -81,6 +81,8 @@ describe('a teacher’s set', () => {
   it('a forbidden if fails however right the picture, with the rule’s message and line', async () => {
     const { page } = lab;
     const ex = docsSet.exercises[1];
+    await go(page, `#/exercises?set=teacher/normals.json&ex=${ex.id}`);
+    await graded(page, ex.id);
     const withIf = ex.solution.fragment.replace('gl_FragColor = vec4(mix(colorA, colorB, odd), 1.0);', 'if (odd > 0.5) { gl_FragColor = vec4(colorB, 1.0); } else { gl_FragColor = vec4(colorA, 1.0); }');
     expect(withIf).not.toBe(ex.solution.fragment);
     await typeCode(page, { vertex: ex.solution.vertex, fragment: withIf });
