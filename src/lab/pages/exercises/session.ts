@@ -58,6 +58,54 @@ function download(name: string, text: string): void {
   window.setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+type Catalog = ReturnType<typeof createCatalog>;
+
+/** A loaded set checked (its solutions compile) and added to the catalog, or why not, in words. */
+function admitSet(given: Loaded, grader: Grader, catalog: Catalog): { ok: true; said: string; first: Graded } | { ok: false; head: string; errors: string[] } {
+  const key = /^https?:/.test(given.source) ? given.source : `file:${given.source}`;
+  const errors = given.ok ? solutionFaults(grader, given.set, key) : given.errors;
+  if (!given.ok || errors.length) return { ok: false, head: `The exercise set ${given.source} was refused; the exercises already here keep working.`, errors };
+  const { set } = given;
+  catalog.add({ key, set, source: given.source });
+  return { ok: true, said: `Loaded “${set.title}”: ${set.exercises.length} exercise${set.exercises.length === 1 ? '' : 's'} from ${given.source}.`, first: { setKey: key, ex: set.exercises[0] } };
+}
+
+interface StartDeps {
+  ctx: PageContext;
+  state: PageState;
+  problems: string[];
+  catalog: Catalog;
+  accept(l: Loaded, openIt: boolean): boolean;
+  open(g: Graded, code: ShaderPair): void;
+  draftOf(g: Graded): ShaderPair;
+  saveUrl(code: string): void;
+  gone(): boolean;
+}
+
+/** The URL's set (fetched first), its exercise, with the link's shared code (checked first) or the student's own. */
+async function startSession(linkCode: string, { ctx, state, problems, catalog, accept, open, draftOf, saveUrl, gone }: StartDeps): Promise<void> {
+  const wanted = state.values.ex as string;
+  const setUrl = state.values.set as string;
+  if (setUrl) {
+    const l = await fromUrl(setUrl, location.href);
+    if (gone()) return;
+    accept(l, false);
+  }
+  const found = catalog.find(wanted);
+  const fromState = found ?? catalog.first();
+  if (!found) problems.push(`ex=${JSON.stringify(wanted)}: no exercise of that id in the sets shown; the first one is shown instead.`);
+  ctx.report(problems);
+  if (!linkCode) return open(fromState, draftOf(fromState));
+  const decoded = await decodeShare(linkCode);
+  if (gone()) return;
+  const shared = decoded.ok ? catalog.find(decoded.value.exercise, fromState.setKey) : null;
+  if (decoded.ok && shared) return open(shared, decoded.value);
+  problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
+  ctx.report(problems);
+  saveUrl('');
+  open(fromState, draftOf(fromState));
+}
+
 /** One student at one exercise of one set: the editors, the checks, hints, solution, sets, progress, export and sharing. */
 export function createSession({ ctx, state, problems, page, work, side, shown }: SessionDeps) {
   const grader = new Grader();
@@ -161,53 +209,23 @@ export function createSession({ ctx, state, problems, page, work, side, shown }:
   /** A set loaded (URL, file, drop): shown in the list (and opened at its first exercise when `openIt`), or refused in words. */
   const accept = (given: Loaded, openIt: boolean): boolean => {
     if (disposed) return false;
-    const keyOf = (source: string) => (/^https?:/.test(source) ? source : `file:${source}`);
-    const faults = given.ok ? solutionFaults(grader, given.set, keyOf(given.source)) : [];
-    const l: Loaded = given.ok && faults.length ? { ok: false, source: given.source, errors: faults } : given;
-    if (!l.ok) {
-      const head = `The exercise set ${l.source} was refused; the exercises already here keep working.`;
-      controls.say(head, l.errors, true);
-      problems.push(`${head} ${l.errors[0]}${l.errors.length > 1 ? ` (and ${l.errors.length - 1} more, listed in the panel)` : ''}`);
+    const r = admitSet(given, grader, catalog);
+    if (!r.ok) {
+      controls.say(r.head, r.errors, true);
+      problems.push(`${r.head} ${r.errors[0]}${r.errors.length > 1 ? ` (and ${r.errors.length - 1} more, listed in the panel)` : ''}`);
       ctx.report(problems);
       return false;
     }
-    const key = keyOf(l.source);
-    catalog.add({ key, set: l.set, source: l.source });
-    controls.say(`Loaded “${l.set.title}”: ${l.set.exercises.length} exercise${l.set.exercises.length === 1 ? '' : 's'} from ${l.source}.`);
+    controls.say(r.said);
     if (!openIt) return true;
-    const next: Graded = { setKey: key, ex: l.set.exercises[0] };
-    g = next;
+    g = r.first;
     saveUrl('');
-    open(next, draftOf(next));
+    open(r.first, draftOf(r.first));
     return true;
   };
 
-  /** The URL's set (fetched first), its exercise, with the link's shared code (checked first) or the student's own. */
-  const start = async (linkCode: string): Promise<void> => {
-    const wanted = state.values.ex as string;
-    const setUrl = state.values.set as string;
-    if (setUrl) {
-      const l = await fromUrl(setUrl, location.href);
-      if (disposed) return;
-      accept(l, false);
-    }
-    const found = catalog.find(wanted);
-    const fromState = found ?? catalog.first();
-    if (!found) problems.push(`ex=${JSON.stringify(wanted)}: no exercise of that id in the sets shown; the first one is shown instead.`);
-    ctx.report(problems);
-    if (!linkCode) return open(fromState, draftOf(fromState));
-    const decoded = await decodeShare(linkCode);
-    if (disposed) return;
-    const shared = decoded.ok ? catalog.find(decoded.value.exercise, fromState.setKey) : null;
-    if (decoded.ok && shared) return open(shared, decoded.value);
-    problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
-    ctx.report(problems);
-    saveUrl('');
-    open(fromState, draftOf(fromState));
-  };
-
   return {
-    start,
+    start: (linkCode: string) => startSession(linkCode, { ctx, state, problems, catalog, accept, open, draftOf, saveUrl, gone: () => disposed }),
     dispose() {
       disposed = true;
       window.clearTimeout(timer);
