@@ -22,8 +22,8 @@ import {
   type IUniform,
   type Texture,
 } from 'three';
-import { createCamera, createGeometry, createTextures } from '../../../../src/lab/pages/exercises/scene';
-import type { ExerciseView, GeometryName, TextureName } from '../../../../src/lab/pages/exercises/types';
+import { createCamera, createGeometry, createTextures } from '../../../../src/course/scene';
+import type { ExerciseView, GeometryName, TextureName } from '../../../../src/course/format';
 import { watchShaderErrors, withLineNumbers } from '../../../../src/lab/core/glslErrors';
 import { renderer, toBase64, type EncodedPixels } from '../../../../tools/page/gl';
 
