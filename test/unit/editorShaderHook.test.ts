@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { attachShaderOverride } from '../../src/lab/pages/editor/shaderHook';
+import { guardedText } from '../../src/lab/pages/editor/guardCheck';
+import { expandShadingLabChunks } from '../../src/materials/glslChunks';
 
 // three calls onBeforeCompile with the program's parameters (fragmentShader as the material
 // holds it) and keys its program cache by customProgramCacheKey; here we call them as three does.
@@ -24,8 +26,10 @@ describe('the Shader editor edits a library material through three’s hooks', (
     expect(m.fragmentShader).toBe(own);
     const shader = compileWith(m);
     expect(shader.fragmentShader).toContain('// edited');
-    expect(shader.fragmentShader.startsWith('#line 1\n')).toBe(true);
-    expect(shader.vertexShader).toBe(m.vertexShader);
+    expect(shader.fragmentShader).toBe(guardedText(edited, 'fragment')); // guarded, numbered from the user's line 1
+    expect(shader.fragmentShader).toContain('\n#line 1\n');
+    // the unedited stage is the material's own, guarded too (the check needs both stages' flags)
+    expect(shader.vertexShader).toBe(guardedText(expandShadingLabChunks(m.vertexShader), 'vertex'));
     const keyEdited = m.customProgramCacheKey();
     expect(keyEdited).not.toBe(keyBefore);
     hook.set('fragment', edited.replace('// edited', '// edited again'));
@@ -39,10 +43,11 @@ describe('the Shader editor edits a library material through three’s hooks', (
     hook.set('fragment', hook.base('fragment') + '\n// x');
     hook.set('fragment', hook.base('fragment'));
     expect(m.customProgramCacheKey()).toBe(key);
-    expect(compileWith(m).fragmentShader).toBe(m.fragmentShader);
+    const own = () => guardedText(expandShadingLabChunks(m.fragmentShader), 'fragment');
+    expect(compileWith(m).fragmentShader).toBe(own());
     hook.set('fragment', hook.base('fragment') + '\n// x');
     m.fragmentShader += '\n// the material changed its own source';
-    expect(compileWith(m).fragmentShader).toBe(m.fragmentShader);
+    expect(compileWith(m).fragmentShader).toBe(own());
   });
 
   it('detach gives the material its own hooks back', () => {

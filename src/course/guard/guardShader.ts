@@ -3,12 +3,13 @@ import { guardLoops, type Unguarded } from './loopGuard';
 export type GuardStage = 'vertex' | 'fragment';
 
 /**
- * Loop iterations one shader invocation (a vertex, a pixel) may run, all its loops together.
- * Measured on SwiftShader (test/browser/guard.test.ts logs the figures): a pixel that spends
- * it all costs about the same as … see the report; the built-in solutions use at most a few
- * dozen (their light loops).
+ * Loop iterations one shader invocation (a pixel) may run, all its loops together. Chosen by
+ * measuring on SwiftShader (2 shared cores): an iteration of `a += sin(a + x)` costs 15–60 ns
+ * a pixel, so a 32×32 check of a loop that never ends takes 1024 × 1024 iterations, 25–200 ms
+ * (at 4096 it took up to 0.8 s with the machine busy: too close to the 1 s the page may
+ * block). The lecture's shaders loop over a few lights; a ray march of a few hundred steps fits.
  */
-export const GUARD_BUDGET = 4096;
+export const GUARD_BUDGET = 1024;
 
 /** The uniform the check sets: while true, the fragment shader writes the guard's flags instead of its colour. */
 export const GUARD_CHECK_UNIFORM = 'slGuardCheck';

@@ -17,6 +17,8 @@ export interface LoopRewrite {
   text: string;
   /** Loops guarded (already guarded ones included). */
   loops: number;
+  /** The line of each guarded loop's keyword, in order. */
+  lines: number[];
   /** Loops left as written (a body whose end was not found, a loop in a macro); empty when all are bounded. */
   unguarded: Unguarded[];
   /** `main` was renamed `sl_main` (a definition at file scope was found). */
@@ -82,7 +84,7 @@ export function guardLoops(source: string): LoopRewrite {
   const edits: Edit[] = [];
   const unguarded: Unguarded[] = loopMacros.map((line) => ({ line, reason: `line ${line}: a #define holds a loop, which the loop guard cannot reach; write the loop in the code itself` }));
   const tails = new Set<number>();
-  let loops = 0;
+  const lines: number[] = [];
   tokens.forEach((t, i) => {
     if (t.text === 'discard' && tokens[i + 1]?.text === ';' && !isGuardedDiscard(tokens, i)) {
       edits.push({ pos: t.start, to: tokens[i + 1].end, text: GUARD_DISCARD });
@@ -91,14 +93,14 @@ export function guardLoops(source: string): LoopRewrite {
     if (!LOOPS.has(t.text) || tails.has(i) || t.unrolled) return;
     try {
       edits.push(...guardLoop(source, tokens, i, tails));
-      loops++;
+      lines.push(t.line);
     } catch (e) {
       if (!(e instanceof GuardParseError)) throw e;
       unguarded.push({ line: t.line, reason: `line ${t.line}: the ${t.text} loop was not guarded (${e.message} at line ${e.line})` });
     }
   });
   const main = renameMain(tokens);
-  return { text: applyEdits(source, [...edits, ...main]), loops, unguarded, mainRenamed: main.length > 0 };
+  return { text: applyEdits(source, [...edits, ...main]), loops: lines.length, lines, unguarded, mainRenamed: main.length > 0 };
 }
 
 /** The source with the edits made; at one position: closing braces (inner first), then insertions, then a replacement. */

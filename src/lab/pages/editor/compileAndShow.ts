@@ -5,7 +5,8 @@ import type { SessionCore } from './session';
 /**
  * Compiles the session's texts and shows the verdict: marks in the editor and a log line on
  * failure (the last good shader keeps drawing), the uniforms' controls and the URL on success.
- * The layout's data-compiles / data-compile attributes are the page's signal that it is done.
+ * The layout's data-compiles / data-compile attributes ('ok', 'error', 'guard': loops too long)
+ * are the page's signal that it is done.
  */
 export function compileAndShow(s: SessionCore): void {
   const { d } = s;
@@ -14,20 +15,30 @@ export function compileAndShow(s: SessionCore): void {
   for (const c of controls) s.writer.declare(c); // before the program is taken (see declare)
   const result = s.compiler.compile(s.texts);
   d.layout.root.dataset.compiles = String(++s.compiles);
-  d.layout.root.dataset.compile = result.ok ? 'ok' : 'error';
+  d.layout.root.dataset.compile = result.ok ? 'ok' : result.guard ? 'guard' : 'error';
   d.layout.log.classList.toggle('has-error', !result.ok);
   if (!result.ok) {
     s.diagnostics = result.diagnostics;
     const failed = result.failure.stage;
-    const where = failed === 'link' ? 'The shaders did not link' : `The ${failed} shader did not compile`;
-    const lines = describeDiagnostics(result.diagnostics[failed === 'vertex' ? 'vertex' : 'fragment']);
-    d.layout.log.textContent = `${where} — still drawing the last good one.\n${lines}`;
-    d.ctx.report([...s.notices, `${where}: ${lines.split('\n')[0]}`]);
+    if (result.guard) {
+      d.layout.log.textContent = `${result.failure.log} Still drawing the last good shader.`;
+      d.ctx.report([...s.notices, result.failure.log]);
+    } else {
+      const where = failed === 'link' ? 'The shaders did not link' : `The ${failed} shader did not compile`;
+      const lines = describeDiagnostics(result.diagnostics[failed === 'vertex' ? 'vertex' : 'fragment']);
+      d.layout.log.textContent = `${where} — still drawing the last good one.\n${lines}`;
+      d.ctx.report([...s.notices, `${where}: ${lines.split('\n')[0]}`]);
+    }
     // Nothing good yet (a link made with a broken edit): draw the starting shaders meanwhile.
     if (!s.compiler.lastGood()) s.compiler.compile(t.originals());
   } else {
     s.diagnostics = { vertex: [], fragment: [] };
-    s.panel.show(controls);
+    s.showing = true;
+    try {
+      s.panel.show(controls);
+    } finally {
+      s.showing = false;
+    }
     d.layout.log.textContent = `Compiled. ${controls.length} uniform control${controls.length === 1 ? '' : 's'}; orbit with the mouse.`;
     d.ctx.report([...s.notices, ...problems, ...s.edits.save(t.originals(), s.texts)]);
   }

@@ -1,5 +1,5 @@
 import { ShaderMaterial, UniformsLib, UniformsUtils, type IUniform } from 'three';
-import { withLineNumbers } from '../../core/glslErrors';
+import { GUARD_CHECK, guardedText } from './guardCheck';
 import type { Stage } from './state';
 
 /** Names of the uniforms three fills when `lights` is true (UniformsLib.lights). */
@@ -20,7 +20,7 @@ export interface FreeMaterial {
  * in it updates the picture without a new program.
  */
 export function createFreeMaterial(vertex: string, fragment: string, lights: boolean): FreeMaterial {
-  const material = new ShaderMaterial({ uniforms: {} });
+  const material = new ShaderMaterial({ uniforms: { slGuardCheck: GUARD_CHECK } });
   material.name = 'Your ShaderMaterial';
   const text: Record<Stage, string> = { vertex: '', fragment: '' };
   const free: FreeMaterial = {
@@ -28,9 +28,9 @@ export function createFreeMaterial(vertex: string, fragment: string, lights: boo
     text,
     setText(stage, value) {
       text[stage] = value;
-      // Numbered so that the driver counts the user's lines (three prepends its prefix).
-      if (stage === 'vertex') material.vertexShader = withLineNumbers(value);
-      else material.fragmentShader = withLineNumbers(value);
+      // Guarded, and numbered so that the driver counts the user's lines (three prepends its prefix).
+      if (stage === 'vertex') material.vertexShader = guardedText(value, 'vertex');
+      else material.fragmentShader = guardedText(value, 'fragment');
       material.needsUpdate = true;
     },
     setLights(on) {

@@ -5,6 +5,7 @@ import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
 import { createViewport } from '../../core/viewport';
 import { wireExport } from './exportActions';
+import { createGuardCheck } from './guardCheck';
 import { createEditorLayout } from './layout';
 import { createSession } from './session';
 import { createEditorStage } from './stage3d';
@@ -27,8 +28,9 @@ function mount(ctx: PageContext): () => void {
   const rendered = renderedSignal(RENDERED_SIGNAL);
   const gui = createPanel(ctx.panel, 'Shader editor');
   const edits = urlEdits(state);
+  const guard = createGuardCheck(view.renderer, stage.scene, stage.camera);
   const session = createSession(
-    { ctx, layout, renderer: view.renderer, render: stage.render, setMaterial: (m) => (stage.mesh.material = m), panel: (write) => createUniformPanel(gui, write) },
+    { ctx, layout, renderer: view.renderer, render: stage.render, check: guard.run, setMaterial: (m) => (stage.mesh.material = m), panel: (write) => createUniformPanel(gui, write) },
     edits,
     v.stage,
   );
@@ -79,6 +81,7 @@ function mount(ctx: PageContext): () => void {
     stop();
     unwireExport();
     session.dispose();
+    guard.dispose();
     gui.destroy();
     stage.dispose();
     view.dispose();

@@ -8,10 +8,21 @@ import { functionsIn } from './sources';
 import type { Stage } from './state';
 import type { ShaderTarget } from './target';
 import type { UniformPanel } from './uniformPanel';
-import { createUniformWriter } from './uniformValues';
+import { createUniformWriter, type ControlValue } from './uniformValues';
+import type { GuardProblem } from './guardCheck';
+import type { UniformControl } from '../../core/uniformControls';
 import type { urlEdits } from './urlEdits';
 
-export type SessionDeps = { ctx: PageContext; layout: EditorLayout; renderer: WebGLRenderer; render(): void; setMaterial(m: Material): void; panel(write: ReturnType<typeof createUniformWriter>['write']): UniformPanel };
+export type SessionDeps = {
+  ctx: PageContext;
+  layout: EditorLayout;
+  renderer: WebGLRenderer;
+  render(): void;
+  /** The guard's check draw of the view's scene (guardCheck.ts). */
+  check(s: Sources): GuardProblem | null;
+  setMaterial(m: Material): void;
+  panel(write: ReturnType<typeof createUniformWriter>['write']): UniformPanel;
+};
 
 /** What a session holds while the user edits: read and written by compileAndShow. */
 export interface SessionCore {
@@ -28,6 +39,33 @@ export interface SessionCore {
   /** What loading said (a URL edit refused): kept in the status through the first compile's report. */
   notices: string[];
   compiles: number;
+  /** The panel is showing the controls of a compile that was just checked: its writes need no check. */
+  showing: boolean;
+}
+
+/**
+ * A control's write, checked: a uniform can be a loop's bound, so a new value is drawn by
+ * the guard's check first; a value that makes the loops too long is put back and said why.
+ */
+function checkedWrite(s: SessionCore, written: Map<string, ControlValue>) {
+  return (c: UniformControl, v: ControlValue) => {
+    const before = written.get(c.name);
+    s.writer.write(c, v);
+    if (s.showing || before === undefined || JSON.stringify(before) === JSON.stringify(v)) {
+      written.set(c.name, v);
+      return;
+    }
+    const problem = s.compiler.recheck(s.compiler.lastGood() ?? s.texts);
+    if (!problem) {
+      written.set(c.name, v);
+      return;
+    }
+    s.writer.write(c, before);
+    const said = `${c.name} = ${JSON.stringify(v)} was not drawn: ${problem.message} ${c.name} is back to ${JSON.stringify(before)}.`;
+    s.d.layout.root.dataset.uniformGuard = String(Number(s.d.layout.root.dataset.uniformGuard ?? 0) + 1);
+    s.d.layout.log.textContent = said;
+    s.d.ctx.report([said]);
+  };
 }
 
 /** The editing session: the text of each stage, compiling it into the target, and what the user sees of the result. */
@@ -50,8 +88,8 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
   });
   const s: SessionCore = {
     d, edits, editor,
-    compiler: createCompiler(d.renderer, (src) => s.target!.apply(src), d.render),
-    panel: d.panel((c, v) => s.writer.write(c, v)),
+    compiler: createCompiler(d.renderer, (src) => s.target!.apply(src), d.render, d.check),
+    panel: d.panel((c, v) => write(c, v)),
     writer: createUniformWriter({}),
     target: null,
     texts: { vertex: '', fragment: '' },
@@ -59,7 +97,9 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
     diagnostics: { vertex: [], fragment: [] },
     notices: [],
     compiles: 0,
+    showing: false,
   };
+  const write = checkedWrite(s, new Map());
   const show = (stage: Stage) => {
     s.stage = stage;
     editor.setValue(s.texts[stage]);

@@ -1,6 +1,6 @@
 import type { Material } from 'three';
 import { expandShadingLabChunks } from '../../../index';
-import { withLineNumbers } from '../../core/glslErrors';
+import { GUARD_CHECK, guardedText } from './guardCheck';
 import type { Stage } from './state';
 
 export interface ShaderOverride {
@@ -18,7 +18,8 @@ export interface ShaderOverride {
  * own program, so going back to an edit compiled before costs nothing (the key holds the
  * edited text itself: a hash could make two edits share a program). An edit is applied
  * only to the source it was made from: if the material regenerates its shader (another light
- * count, another option), three compiles the material's own.
+ * count, another option), three compiles the material's own. Whichever it is goes through
+ * the loop guard (guardCheck.ts).
  */
 export function attachShaderOverride(material: Material & { vertexShader: string; fragmentShader: string }): ShaderOverride {
   const own = { onBeforeCompile: material.onBeforeCompile, customProgramCacheKey: material.customProgramCacheKey };
@@ -28,11 +29,14 @@ export function attachShaderOverride(material: Material & { vertexShader: string
 
   material.onBeforeCompile = (shader, renderer) => {
     own.onBeforeCompile.call(material, shader, renderer);
+    // Both stages guarded, edited or not: the check reads a flag the vertex stage hands on.
     for (const stage of ['vertex', 'fragment'] as const) {
       const edit = edits[stage];
       const field = stage === 'vertex' ? 'vertexShader' : 'fragmentShader';
-      if (edit && expandShadingLabChunks(shader[field]) === edit.from) shader[field] = withLineNumbers(edit.text);
+      const own = expandShadingLabChunks(shader[field]);
+      shader[field] = guardedText(edit && own === edit.from ? edit.text : own, stage);
     }
+    shader.uniforms.slGuardCheck = GUARD_CHECK;
   };
   material.customProgramCacheKey = () => `${own.customProgramCacheKey.call(material)}|sl-editor|${key('vertex')}|${key('fragment')}`;
 

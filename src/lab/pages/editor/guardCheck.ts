@@ -1,0 +1,93 @@
+import { Color, Vector2, WebGLRenderTarget, type Camera, type Scene, type WebGLRenderer } from 'three';
+import { guardVerdict, readGuardPicture } from '../../../course/guard/checkPicture';
+import { GUARD_BUDGET, guardStage } from '../../../course/guard/guardShader';
+import { guardLoops } from '../../../course/guard/loopGuard';
+import { withLineNumbers } from '../../core/glslErrors';
+import type { Sources } from './compiler';
+import type { Stage } from './state';
+
+// Every program the page compiles from the user's text is guarded (src/course/guard): its
+// loops stop after a budget per vertex and per pixel, and before the view draws a new
+// program (or new uniform values) at full size, a small check draw reads back what the
+// loops did. Figures (SwiftShader, 2 busy cores): a loop iteration of `a += sin(a + x)`
+// costs 15–60 ns a pixel, so the check of a never-ending loop, 32×32 pixels at 1024
+// iterations, takes 25–200 ms, and a full view (~0.5 M pixels) can afford about 20
+// iterations a pixel (1e7 a frame, 0.15–0.6 s): hence the frame limit below. Drawing the
+// check in tiles was measured too (guard.test.ts's figures): it shortens the longest task
+// but costs more in all (each tile runs every vertex again), and no tiling bounds a pixel
+// whose loop never ends; with the guard, one small draw is already short.
+
+/** A vertex's budget: a mesh has thousands of vertices (the torus knot 7 300), all run at every check and frame. */
+export const VERTEX_GUARD_BUDGET = 256;
+export const FRAGMENT_GUARD_BUDGET = GUARD_BUDGET;
+/** Loop iterations a frame of the view may run, estimated from the check. */
+export const FRAME_ITERATION_LIMIT = 10_000_000;
+/** The check draw's width in pixels (its height follows the view's shape). */
+export const CHECK_WIDTH = 32;
+
+/** The uniform object every guarded program of the page reads (true only during the check draw). */
+export const GUARD_CHECK = { value: false };
+
+const budgetOf = (stage: Stage) => (stage === 'vertex' ? VERTEX_GUARD_BUDGET : FRAGMENT_GUARD_BUDGET);
+
+/** The text three compiles for a stage of the user's: guarded, its lines numbered as the user's. */
+export const guardedText = (text: string, stage: Stage): string => guardStage(text, stage, { budget: budgetOf(stage), numberLines: withLineNumbers }).text;
+
+export interface GuardProblem {
+  stage: Stage;
+  message: string;
+  /** Where to mark it: the lines of that stage's loops. */
+  lines: number[];
+}
+
+/** Loops the guard could not rewrite: refused before anything draws them. */
+export function unguardedProblem(sources: Sources): GuardProblem | null {
+  for (const stage of ['fragment', 'vertex'] as const) {
+    const r = guardLoops(sources[stage]);
+    if (r.unguarded.length) return { stage, message: `The ${stage} shader was not run: ${r.unguarded.map((u) => u.reason).join('; ')}.`, lines: r.unguarded.map((u) => u.line) };
+  }
+  return null;
+}
+
+/**
+ * The check draw: the scene into a small target with GUARD_CHECK on (three compiles a new
+ * program here, inside render), read back. Says what was too long, or null.
+ */
+export function createGuardCheck(renderer: WebGLRenderer, scene: Scene, camera: Camera) {
+  const target = new WebGLRenderTarget(CHECK_WIDTH, CHECK_WIDTH);
+  const clear = new Color();
+  return {
+    run(sources: Sources): GuardProblem | null {
+      const buffer = renderer.getDrawingBufferSize(new Vector2());
+      const height = Math.max(1, Math.min(4 * CHECK_WIDTH, Math.round((CHECK_WIDTH * buffer.y) / Math.max(1, buffer.x))));
+      target.setSize(CHECK_WIDTH, height);
+      const background = scene.background;
+      const alpha = renderer.getClearAlpha();
+      renderer.getClearColor(clear);
+      const pixels = new Uint8Array(CHECK_WIDTH * height * 4);
+      try {
+        scene.background = null;
+        renderer.setClearColor(0x000000, 0);
+        GUARD_CHECK.value = true;
+        renderer.setRenderTarget(target);
+        renderer.clear();
+        renderer.render(scene, camera);
+        renderer.readRenderTargetPixels(target, 0, 0, CHECK_WIDTH, height, pixels);
+      } finally {
+        GUARD_CHECK.value = false;
+        renderer.setRenderTarget(null);
+        renderer.setClearColor(clear, alpha);
+        scene.background = background;
+      }
+      const reading = readGuardPicture(pixels);
+      const stage: Stage = reading.vertexTripped ? 'vertex' : 'fragment';
+      const message = guardVerdict(reading, {
+        budget: budgetOf(stage),
+        frameIterations: (reading.totalIterations * buffer.x * buffer.y) / (CHECK_WIDTH * height),
+        frameLimit: FRAME_ITERATION_LIMIT,
+      });
+      return message ? { stage, message, lines: guardLoops(sources[stage]).lines } : null;
+    },
+    dispose: () => target.dispose(),
+  };
+}
