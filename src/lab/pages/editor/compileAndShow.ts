@@ -12,8 +12,11 @@ export function compileAndShow(s: SessionCore): void {
   const { d } = s;
   const t = s.target!;
   const { controls, problems } = parseUniformControls([s.texts.vertex, s.texts.fragment], t.reserved);
-  for (const c of controls) s.writer.declare(c); // before the program is taken (see declare)
-  const result = s.compiler.compile(s.texts);
+  // The values the panel will show, in the uniforms before the check draws (see writeAll).
+  const kept = s.panel.values();
+  const same = (c: (typeof controls)[number]) => JSON.stringify(kept.get(c.name)?.control) === JSON.stringify(c);
+  const undo = s.writer.writeAll(controls.map((c) => ({ control: c, value: same(c) ? kept.get(c.name)!.value : c.value })));
+  const result = s.compiler.compile(s.texts, undo);
   d.layout.root.dataset.compiles = String(++s.compiles);
   d.layout.root.dataset.compile = result.ok ? 'ok' : result.guard ? 'guard' : 'error';
   d.layout.log.classList.toggle('has-error', !result.ok);

@@ -34,10 +34,12 @@ export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => v
   };
   return {
     lastGood: () => lastGood,
-    compile(sources: Sources): CompileResult {
+    /** `undo` (on failure, before the last good program draws again) puts back what was set for this compile. */
+    compile(sources: Sources, undo: () => void = () => {}): CompileResult {
       failure = null;
       const unguarded = unguardedProblem(sources);
       if (unguarded) {
+        undo();
         backToLastGood();
         return guardFailure(unguarded);
       }
@@ -49,6 +51,7 @@ export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => v
         lastGood = { ...sources };
         return { ok: true };
       }
+      undo();
       backToLastGood();
       if (!failed) return guardFailure(tooLong!);
       const lineCount = (s: Stage) => sources[s].split('\n').length;

@@ -1,4 +1,4 @@
-import { Color, Vector2, WebGLRenderTarget, type Camera, type Scene, type WebGLRenderer } from 'three';
+import { Color, Vector2, Vector4, type Camera, type Scene, type WebGLRenderer } from 'three';
 import { guardVerdict, readGuardPicture } from '../../../course/guard/checkPicture';
 import { GUARD_BUDGET, guardStage } from '../../../course/guard/guardShader';
 import { guardLoops } from '../../../course/guard/loopGuard';
@@ -50,32 +50,43 @@ export function unguardedProblem(sources: Sources): GuardProblem | null {
 }
 
 /**
- * The check draw: the scene into a small target with GUARD_CHECK on (three compiles a new
- * program here, inside render), read back. Says what was too long, or null.
+ * The check draw: the scene drawn small (CHECK_WIDTH device pixels wide) into the corner of
+ * the view's own canvas with GUARD_CHECK on, and read back; the caller draws the view again
+ * right after, in the same task, so the corner is never shown. The canvas, not a render
+ * target, so that the program is the view's own (three keys a program by its output: a
+ * target would make it compile a second one). Three compiles a new program here, inside
+ * render. Says what was too long, or null.
  */
 export function createGuardCheck(renderer: WebGLRenderer, scene: Scene, camera: Camera) {
-  const target = new WebGLRenderTarget(CHECK_WIDTH, CHECK_WIDTH);
   const clear = new Color();
+  const viewport = new Vector4();
   return {
     run(sources: Sources): GuardProblem | null {
       const buffer = renderer.getDrawingBufferSize(new Vector2());
-      const height = Math.max(1, Math.min(4 * CHECK_WIDTH, Math.round((CHECK_WIDTH * buffer.y) / Math.max(1, buffer.x))));
-      target.setSize(CHECK_WIDTH, height);
+      const width = Math.min(CHECK_WIDTH, buffer.x);
+      const height = Math.max(1, Math.min(buffer.y, Math.round((width * buffer.y) / Math.max(1, buffer.x))));
+      const ratio = renderer.getPixelRatio();
       const background = scene.background;
       const alpha = renderer.getClearAlpha();
       renderer.getClearColor(clear);
-      const pixels = new Uint8Array(CHECK_WIDTH * height * 4);
+      renderer.getViewport(viewport);
+      const pixels = new Uint8Array(width * height * 4);
+      const gl = renderer.getContext();
       try {
         scene.background = null;
+        renderer.setRenderTarget(null);
         renderer.setClearColor(0x000000, 0);
+        renderer.setViewport(0, 0, width / ratio, height / ratio);
+        renderer.setScissor(0, 0, width / ratio, height / ratio);
+        renderer.setScissorTest(true);
         GUARD_CHECK.value = true;
-        renderer.setRenderTarget(target);
         renderer.clear();
         renderer.render(scene, camera);
-        renderer.readRenderTargetPixels(target, 0, 0, CHECK_WIDTH, height, pixels);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
       } finally {
         GUARD_CHECK.value = false;
-        renderer.setRenderTarget(null);
+        renderer.setScissorTest(false);
+        renderer.setViewport(viewport);
         renderer.setClearColor(clear, alpha);
         scene.background = background;
       }
@@ -83,11 +94,10 @@ export function createGuardCheck(renderer: WebGLRenderer, scene: Scene, camera: 
       const stage: Stage = reading.vertexTripped ? 'vertex' : 'fragment';
       const message = guardVerdict(reading, {
         budget: budgetOf(stage),
-        frameIterations: (reading.totalIterations * buffer.x * buffer.y) / (CHECK_WIDTH * height),
+        frameIterations: (reading.totalIterations * buffer.x * buffer.y) / (width * height),
         frameLimit: FRAME_ITERATION_LIMIT,
       });
       return message ? { stage, message, lines: guardLoops(sources[stage]).lines } : null;
     },
-    dispose: () => target.dispose(),
   };
 }

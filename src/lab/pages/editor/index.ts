@@ -81,7 +81,6 @@ function mount(ctx: PageContext): () => void {
     stop();
     unwireExport();
     session.dispose();
-    guard.dispose();
     gui.destroy();
     stage.dispose();
     view.dispose();

@@ -58,9 +58,11 @@ function checkedWrite(s: SessionCore, written: Map<string, ControlValue>) {
     const problem = s.compiler.recheck(s.compiler.lastGood() ?? s.texts);
     if (!problem) {
       written.set(c.name, v);
+      s.d.render(); // over the check's corner, in this task
       return;
     }
     s.writer.write(c, before);
+    s.d.render();
     const said = `${c.name} = ${JSON.stringify(v)} was not drawn: ${problem.message} ${c.name} is back to ${JSON.stringify(before)}.`;
     s.d.layout.root.dataset.uniformGuard = String(Number(s.d.layout.root.dataset.uniformGuard ?? 0) + 1);
     s.d.layout.log.textContent = said;

@@ -26,12 +26,20 @@ export function createUniformWriter(uniforms: Record<string, IUniform>) {
       else u.value = value;
     },
     /**
-     * Gives a uniform its entry before the program that uses it is first drawn: three lists a
-     * program's uniforms from the material once, when it takes the program, and a uniform
-     * added later is not uploaded until another program is taken.
+     * Writes each control's value now, before the program is taken (three lists a program's
+     * uniforms from the material once, when it takes the program) and before the check draws
+     * it (a uniform can bound a loop); returns what puts the earlier values back (a compile that failed: the last
+     * good program draws with its own values).
      */
-    declare(control: UniformControl): void {
-      if (!(control.name in uniforms)) this.write(control, control.value);
+    writeAll(list: readonly { control: UniformControl; value: ControlValue }[]): () => void {
+      const before = list.map(({ control }) => {
+        const v = uniforms[control.name]?.value as unknown;
+        return { name: control.name, had: control.name in uniforms, value: v instanceof Color ? v.clone() : v };
+      });
+      for (const { control, value } of list) this.write(control, value);
+      return () => {
+        for (const b of before) if (b.had) uniforms[b.name].value = b.value;
+      };
     },
     dispose(): void {
       for (const t of textures.values()) t.dispose();

@@ -1,0 +1,163 @@
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { compiles, control, openEditor, typeAndCompile, verdict, viewPixels } from './editorPage';
+
+// Shaders that loop too long, in the Shader editor as a user types them: each ends in a
+// message in words, the last good shader keeps drawing, and the page keeps answering while
+// it checks (a trivial script is evaluated again and again during the check; the longest
+// answer is logged with the time to the verdict, for the figures).
+
+type Lab = Awaited<ReturnType<typeof openEditor>>;
+let lab: Lab;
+beforeAll(async () => {
+  lab = await openEditor('#/editor?mode=free');
+});
+afterAll(async () => lab?.close());
+
+const VERTEX = `varying vec3 fNormal;
+varying vec3 fPosition;
+void main()
+{
+    gl_Position = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
+    fNormal = normalize(normalMatrix * normal);
+    fPosition = (modelViewMatrix * vec4(position, 1.0)).xyz;
+}
+`;
+const fragment = (loop: string, decl = '') => `varying vec3 fNormal;
+varying vec3 fPosition;
+${decl}
+void main()
+{
+    vec3 p = fPosition;
+    float a = 0.0;
+    ${loop}
+    gl_FragColor = vec4(vec3(fract(a)), 1.0);
+}
+`;
+
+// The last good shader: one flat colour (the guarded ones draw greys, r = g = b), so that
+// what the view draws is told apart whatever the view's size (the status line can wrap).
+const GOOD = fragment('a = 0.0;').replace('gl_FragColor = vec4(vec3(fract(a)), 1.0);', 'gl_FragColor = vec4(0.2, 0.6, 0.9, 1.0);');
+const BACKGROUND = [7, 8, 11];
+async function drawsGood(page: Page) {
+  const img = await viewPixels(page);
+  let good = 0;
+  let grey = 0;
+  for (let i = 0; i < img.data.length; i += 4) {
+    const [r, g, b] = [img.data[i], img.data[i + 1], img.data[i + 2]];
+    if (Math.abs(r - 51) <= 1 && Math.abs(g - 153) <= 1 && Math.abs(b - 230) <= 1) good++;
+    else if (r === g && g === b && !(r === BACKGROUND[0] && g === BACKGROUND[1])) grey++;
+  }
+  return { good, grey };
+}
+
+const FORMS: { name: string; fragment: string }[] = [
+  { name: 'while (true), break at 1e30', fragment: fragment('while (true) { a += sin(a + p.x); if (a > 1e30) break; }') },
+  { name: 'for of 10^7', fragment: fragment('for (int i = 0; i < 10000000; i++) { a += sin(a + p.x); }') },
+  { name: 'do … while', fragment: fragment('do { a += sin(a + p.x); } while (a < 1e30);') },
+  { name: 'nested for, no braces', fragment: fragment('for (int i = 0; i < 100000; i++)\n        for (int j = 0; j < 100000; j++) a += sin(a + p.x);') },
+  { name: 'for with a uniform bound', fragment: fragment('for (int i = 0; i < steps; i++) { a += sin(a + p.x); }', 'uniform int steps; // 0..100000000 = 10000000') },
+];
+
+/**
+ * Runs `act` (which makes the page check) without waiting for it, and evaluates a trivial
+ * script in the page (`done`: reading an attribute) until it holds: the longest of those
+ * answers is how long the page stopped answering.
+ */
+async function whileChecking<A>(page: Page, act: () => Promise<unknown>, done: (arg: A) => boolean, arg: A) {
+  const start = Date.now();
+  const acting = act();
+  let worst = 0;
+  let pings = 0;
+  for (;;) {
+    const t = Date.now();
+    const finished = await page.evaluate(done, arg);
+    worst = Math.max(worst, Date.now() - t);
+    pings++;
+    if (finished) break;
+    if (Date.now() - start > 20_000) throw new Error('no verdict within 20 s');
+  }
+  await acting;
+  return { verdictMs: Date.now() - start, worstAnswerMs: worst, pings };
+}
+
+async function typeThenCompile(page: Page, stage: 'fragment' | 'vertex', text: string) {
+  await page.locator(`.editor-tab`, { hasText: stage === 'fragment' ? 'Fragment' : 'Vertex' }).click();
+  await page.locator('.cm-content').click();
+  await page.keyboard.press('Control+A');
+  await page.keyboard.insertText(text);
+  const before = await compiles(page);
+  return whileChecking(
+    page,
+    () => page.keyboard.press('Control+Enter'),
+    (n) => Number((document.querySelector('.editor-layout') as HTMLElement).dataset.compiles) > n,
+    before,
+  );
+}
+
+const log = () => lab.page.locator('.editor-log').textContent();
+
+describe('the Shader editor bounds the loops of what it compiles', () => {
+  for (const form of FORMS)
+    it(`${form.name}: stopped by the guard, told in words, the last good shader still drawn, the page answering`, async () => {
+      expect(await typeAndCompile(lab.page, GOOD)).toBe('ok');
+      const t = await typeThenCompile(lab.page, 'fragment', form.fragment);
+      console.log(`guard [editor, fragment] ${form.name}: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms (${t.pings} answers)`);
+      expect(await verdict(lab.page)).toBe('guard');
+      expect(await log()).toContain('The fragment shader’s loops ran past 1024 iterations for one pixel, and the loop guard stopped them'.replace('’', "'"));
+      const seen = await drawsGood(lab.page);
+      expect(seen.good).toBeGreaterThan(20_000);
+      expect(seen.grey).toBe(0);
+      expect(t.worstAnswerMs).toBeLessThan(1000);
+      expect(t.verdictMs).toBeLessThan(20_000);
+    });
+
+  it('a vertex shader that never ends its loop: stopped, told as the vertex shader’s', async () => {
+    expect(await typeAndCompile(lab.page, GOOD)).toBe('ok');
+    const t = await typeThenCompile(lab.page, 'vertex', VERTEX.replace('void main()\n{', 'void main()\n{\n    float a = 0.0;\n    while (true) { a += sin(a + position.x); if (a > 1e30) break; }'));
+    console.log(`guard [editor, vertex] while (true): verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
+    expect(await verdict(lab.page)).toBe('guard');
+    expect(await log()).toContain("The vertex shader's loops ran past 256 iterations for one vertex");
+    expect(t.worstAnswerMs).toBeLessThan(1000);
+    // back to the template's vertex shader for the tests after
+    await lab.page.locator('.editor-tab', { hasText: 'Vertex' }).click();
+    expect(await typeAndCompile(lab.page, VERTEX)).toBe('ok');
+    await lab.page.locator('.editor-tab', { hasText: 'Fragment' }).click();
+  });
+
+  it('a uniform bound raised from its control past the budget is put back, in words, and never drawn', async () => {
+    const src = fragment('for (int i = 0; i < steps; i++) { a += 0.001; }', 'uniform int steps; // 0..100000000 = 10');
+    expect(await typeAndCompile(lab.page, src)).toBe('ok');
+    const input = control(lab.page, 'steps').locator('input');
+    const t = await whileChecking(
+      lab.page,
+      () => input.fill('10000000'),
+      () => (document.querySelector('.editor-layout') as HTMLElement).dataset.uniformGuard === '1',
+      null,
+    );
+    console.log(`guard [editor, uniform control] steps = 10^7: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
+    expect(await log()).toMatch(/^steps = 10000000 was not drawn: The fragment shader's loops ran past 1024 iterations .* steps is back to 10\.$/);
+    expect(t.worstAnswerMs).toBeLessThan(1000);
+  });
+
+  it('a loop heavy for a whole frame (within the budget per pixel) is refused by its estimate, in words', async () => {
+    const t = await typeThenCompile(lab.page, 'fragment', fragment('for (int i = 0; i < 1000; i++) { a += sin(a + p.x); }'));
+    console.log(`guard [editor, frame estimate] for of 1000 a pixel: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
+    expect(await verdict(lab.page)).toBe('guard');
+    expect(await log()).toMatch(/would run about \d+ million iterations a frame \(at most 1000 for one pixel\); the page draws at most 10 million a frame/);
+  });
+
+  it('a loop that cannot be guarded (in a #define) is refused at its line, not run', async () => {
+    const src = fragment('LOOP a += 0.1;', '#define LOOP for (int i = 0; i < 10; i++)');
+    expect(await typeAndCompile(lab.page, src)).toBe('guard');
+    expect(await log()).toContain('line 3: a #define holds a loop, which the loop guard cannot reach');
+    expect(await lab.page.locator('.cm-lintRange-error, .cm-diagnostic-error, .cm-lint-marker-error').count()).toBeGreaterThan(0);
+  });
+
+  it('a syntax error inside a guarded shader is still reported at the user’s line', async () => {
+    const src = fragment('for (int i = 0; i < 4; i++) { a += 0.1; }\n    a = oops;');
+    expect(await typeAndCompile(lab.page, src)).toBe('error');
+    expect(await log()).toMatch(/line 9: .*oops/);
+    expect(lab.errors).toEqual([]);
+  });
+});
