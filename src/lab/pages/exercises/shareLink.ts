@@ -1,3 +1,4 @@
+import { checkSourceSize, inflateLimited, InflateLimitError } from '../../../course/guard/sourceSize';
 import type { ShaderPair } from './types';
 
 /**
@@ -51,11 +52,14 @@ export async function decodeShare(text: string): Promise<Decoded> {
     return { ok: false, message: `This link was made for another version of the exercises (link version ${m[1]}; this lab reads version ${SHARE_VERSION}): its code was not loaded.` };
   }
   try {
-    const json = new TextDecoder().decode(await through(fromBase64Url(m[2]), new DecompressionStream('deflate-raw')));
+    const json = new TextDecoder().decode(await inflateLimited(fromBase64Url(m[2])));
     const v = JSON.parse(json) as Record<string, unknown>;
     if (typeof v.ex !== 'string' || typeof v.vertex !== 'string' || typeof v.fragment !== 'string') throw new Error('fields');
+    const tooLong = checkSourceSize('its vertex shader', v.vertex) ?? checkSourceSize('its fragment shader', v.fragment);
+    if (tooLong) return { ok: false, message: `This link’s code was not loaded: ${tooLong}` };
     return { ok: true, value: { exercise: v.ex, vertex: v.vertex, fragment: v.fragment } };
-  } catch {
+  } catch (e) {
+    if (e instanceof InflateLimitError) return { ok: false, message: `This link’s code was not loaded: ${e.message}.` };
     return { ok: false, message: 'This link’s code is damaged (it does not decode): its code was not loaded.' };
   }
 }
