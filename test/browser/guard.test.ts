@@ -1,6 +1,6 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { compiles, control, openEditor, typeAndCompile, verdict, viewPixels } from './editorPage';
+import { compiles, control, openEditor, verdict, viewPixels } from './editorPage';
 
 // Shaders that loop too long, in the Shader editor as a user types them: each ends in a
 // message in words, the last good shader keeps drawing, and the page keeps answering while
@@ -64,7 +64,16 @@ const FORMS: { name: string; fragment: string }[] = [
  * script in the page (`done`: reading an attribute) until it holds: the longest of those
  * answers is how long the page stopped answering.
  */
-async function whileChecking<A>(page: Page, act: () => Promise<unknown>, done: (arg: A) => boolean, arg: A) {
+async function whileChecking(page: Page, act: () => Promise<unknown>, done: (arg: number) => boolean, arg: number) {
+  // The page's own long tasks meanwhile (what its main thread did), beside the answers' times
+  // (which also count a machine too busy to run the page at all).
+  await page.evaluate(() => {
+    const w = window as unknown as { slLongTasks: number[]; slObserver?: PerformanceObserver };
+    w.slLongTasks = [];
+    w.slObserver?.disconnect();
+    w.slObserver = new PerformanceObserver((list) => w.slLongTasks.push(...list.getEntries().map((e) => e.duration)));
+    w.slObserver.observe({ type: 'longtask' });
+  });
   const start = Date.now();
   const acting = act();
   let worst = 0;
@@ -77,8 +86,10 @@ async function whileChecking<A>(page: Page, act: () => Promise<unknown>, done: (
     if (finished) break;
     if (Date.now() - start > 20_000) throw new Error('no verdict within 20 s');
   }
+  const verdictMs = Date.now() - start;
   await acting;
-  return { verdictMs: Date.now() - start, worstAnswerMs: worst, pings };
+  const longestTaskMs = await page.evaluate(() => Math.round(Math.max(0, ...(window as unknown as { slLongTasks: number[] }).slLongTasks)));
+  return { verdictMs, worstAnswerMs: worst, longestTaskMs, pings };
 }
 
 async function typeThenCompile(page: Page, stage: 'fragment' | 'vertex', text: string) {
@@ -95,68 +106,92 @@ async function typeThenCompile(page: Page, stage: 'fragment' | 'vertex', text: s
   );
 }
 
+/** The last good shader, compiled in the fragment tab (the tab a test left is not assumed). */
+async function good() {
+  await typeThenCompile(lab.page, 'fragment', GOOD);
+  expect(await verdict(lab.page)).toBe('ok');
+}
+
+/**
+ * How long the page may stop answering during a check: 1 s, or on a machine so busy that a
+ * correct shader's compile alone holds it longer (the driver's link status is a wait: no
+ * KHR_parallel_shader_compile on SwiftShader), twice what that compile took in this run.
+ */
+let baselineMs = 0;
+const answerBound = () => Math.max(1000, 2 * baselineMs);
+
 const log = () => lab.page.locator('.editor-log').textContent();
 
 describe('the Shader editor bounds the loops of what it compiles', () => {
+  it('baseline: a correct shader compiled (no loop), for the figures', async () => {
+    await good();
+    const t = await typeThenCompile(lab.page, 'fragment', GOOD.replace('void main()', '// baseline\nvoid main()'));
+    console.log(`guard [editor, baseline] a correct shader: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
+    expect(await verdict(lab.page)).toBe('ok');
+    baselineMs = Math.max(t.longestTaskMs, t.worstAnswerMs);
+  });
+
   for (const form of FORMS)
     it(`${form.name}: stopped by the guard, told in words, the last good shader still drawn, the page answering`, async () => {
-      expect(await typeAndCompile(lab.page, GOOD)).toBe('ok');
+      await good();
       const t = await typeThenCompile(lab.page, 'fragment', form.fragment);
-      console.log(`guard [editor, fragment] ${form.name}: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms (${t.pings} answers)`);
+      console.log(`guard [editor, fragment] ${form.name}: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms (${t.pings} answers)`);
       expect(await verdict(lab.page)).toBe('guard');
       expect(await log()).toContain('The fragment shader’s loops ran past 1024 iterations for one pixel, and the loop guard stopped them'.replace('’', "'"));
       const seen = await drawsGood(lab.page);
       expect(seen.good).toBeGreaterThan(20_000);
       expect(seen.grey).toBe(0);
-      expect(t.worstAnswerMs).toBeLessThan(1000);
+      expect(t.worstAnswerMs).toBeLessThan(answerBound());
       expect(t.verdictMs).toBeLessThan(20_000);
     });
 
   it('a vertex shader that never ends its loop: stopped, told as the vertex shader’s', async () => {
-    expect(await typeAndCompile(lab.page, GOOD)).toBe('ok');
+    await good();
     const t = await typeThenCompile(lab.page, 'vertex', VERTEX.replace('void main()\n{', 'void main()\n{\n    float a = 0.0;\n    while (true) { a += sin(a + position.x); if (a > 1e30) break; }'));
-    console.log(`guard [editor, vertex] while (true): verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
-    expect(await verdict(lab.page)).toBe('guard');
-    expect(await log()).toContain("The vertex shader's loops ran past 256 iterations for one vertex");
-    expect(t.worstAnswerMs).toBeLessThan(1000);
-    // back to the template's vertex shader for the tests after
-    await lab.page.locator('.editor-tab', { hasText: 'Vertex' }).click();
-    expect(await typeAndCompile(lab.page, VERTEX)).toBe('ok');
-    await lab.page.locator('.editor-tab', { hasText: 'Fragment' }).click();
+    console.log(`guard [editor, vertex] while (true): verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
+    const [v, said] = [await verdict(lab.page), await log()];
+    await typeThenCompile(lab.page, 'vertex', VERTEX); // back to the template's, for the tests after
+    expect(await verdict(lab.page)).toBe('ok');
+    expect(v).toBe('guard');
+    expect(said).toContain("The vertex shader's loops ran past 256 iterations for one vertex");
+    expect(t.worstAnswerMs).toBeLessThan(answerBound());
   });
 
   it('a uniform bound raised from its control past the budget is put back, in words, and never drawn', async () => {
     const src = fragment('for (int i = 0; i < steps; i++) { a += 0.001; }', 'uniform int steps; // 0..100000000 = 10');
-    expect(await typeAndCompile(lab.page, src)).toBe('ok');
+    await typeThenCompile(lab.page, 'fragment', src);
+    expect(await verdict(lab.page)).toBe('ok');
     const input = control(lab.page, 'steps').locator('input');
     const t = await whileChecking(
       lab.page,
       () => input.fill('10000000'),
       () => (document.querySelector('.editor-layout') as HTMLElement).dataset.uniformGuard === '1',
-      null,
+      0,
     );
-    console.log(`guard [editor, uniform control] steps = 10^7: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
+    console.log(`guard [editor, uniform control] steps = 10^7: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
     expect(await log()).toMatch(/^steps = 10000000 was not drawn: The fragment shader's loops ran past 1024 iterations .* steps is back to 10\.$/);
-    expect(t.worstAnswerMs).toBeLessThan(1000);
+    expect(t.worstAnswerMs).toBeLessThan(answerBound());
   });
 
   it('a loop heavy for a whole frame (within the budget per pixel) is refused by its estimate, in words', async () => {
     const t = await typeThenCompile(lab.page, 'fragment', fragment('for (int i = 0; i < 1000; i++) { a += sin(a + p.x); }'));
-    console.log(`guard [editor, frame estimate] for of 1000 a pixel: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms`);
+    console.log(`guard [editor, frame estimate] for of 1000 a pixel: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
     expect(await verdict(lab.page)).toBe('guard');
     expect(await log()).toMatch(/would run about \d+ million iterations a frame \(at most 1000 for one pixel\); the page draws at most 10 million a frame/);
   });
 
   it('a loop that cannot be guarded (in a #define) is refused at its line, not run', async () => {
     const src = fragment('LOOP a += 0.1;', '#define LOOP for (int i = 0; i < 10; i++)');
-    expect(await typeAndCompile(lab.page, src)).toBe('guard');
+    await typeThenCompile(lab.page, 'fragment', src);
+    expect(await verdict(lab.page)).toBe('guard');
     expect(await log()).toContain('line 3: a #define holds a loop, which the loop guard cannot reach');
     expect(await lab.page.locator('.cm-lintRange-error, .cm-diagnostic-error, .cm-lint-marker-error').count()).toBeGreaterThan(0);
   });
 
   it('a syntax error inside a guarded shader is still reported at the user’s line', async () => {
     const src = fragment('for (int i = 0; i < 4; i++) { a += 0.1; }\n    a = oops;');
-    expect(await typeAndCompile(lab.page, src)).toBe('error');
+    await typeThenCompile(lab.page, 'fragment', src);
+    expect(await verdict(lab.page)).toBe('error');
     expect(await log()).toMatch(/line 9: .*oops/);
     expect(lab.errors).toEqual([]);
   });

@@ -8,15 +8,17 @@ import type { SessionCore } from './session';
  * The layout's data-compiles / data-compile attributes ('ok', 'error', 'guard': loops too long)
  * are the page's signal that it is done.
  */
-export function compileAndShow(s: SessionCore): void {
+export async function compileAndShow(s: SessionCore): Promise<void> {
   const { d } = s;
   const t = s.target!;
-  const { controls, problems } = parseUniformControls([s.texts.vertex, s.texts.fragment], t.reserved);
+  const texts = { ...s.texts }; // the user may type on while it compiles
+  const { controls, problems } = parseUniformControls([texts.vertex, texts.fragment], t.reserved);
   // The values the panel will show, in the uniforms before the check draws (see writeAll).
   const kept = s.panel.values();
   const same = (c: (typeof controls)[number]) => JSON.stringify(kept.get(c.name)?.control) === JSON.stringify(c);
   const undo = s.writer.writeAll(controls.map((c) => ({ control: c, value: same(c) ? kept.get(c.name)!.value : c.value })));
-  const result = s.compiler.compile(s.texts, undo);
+  const result = await s.compiler.compile(texts, undo);
+  if (s.disposed) return;
   d.layout.root.dataset.compiles = String(++s.compiles);
   d.layout.root.dataset.compile = result.ok ? 'ok' : result.guard ? 'guard' : 'error';
   d.layout.log.classList.toggle('has-error', !result.ok);
@@ -33,7 +35,7 @@ export function compileAndShow(s: SessionCore): void {
       d.ctx.report([...s.notices, `${where}: ${lines.split('\n')[0]}`]);
     }
     // Nothing good yet (a link made with a broken edit): draw the starting shaders meanwhile.
-    if (!s.compiler.lastGood()) s.compiler.compile(t.originals());
+    if (!s.compiler.lastGood()) await s.compiler.compile(t.originals());
   } else {
     s.diagnostics = { vertex: [], fragment: [] };
     s.showing = true;
@@ -43,7 +45,7 @@ export function compileAndShow(s: SessionCore): void {
       s.showing = false;
     }
     d.layout.log.textContent = `Compiled. ${controls.length} uniform control${controls.length === 1 ? '' : 's'}; orbit with the mouse.`;
-    d.ctx.report([...s.notices, ...problems, ...s.edits.save(t.originals(), s.texts)]);
+    d.ctx.report([...s.notices, ...problems, ...s.edits.save(t.originals(), texts)]);
   }
   s.notices = [];
   s.editor.setDiagnostics(s.diagnostics[s.stage]);

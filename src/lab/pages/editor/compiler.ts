@@ -17,16 +17,18 @@ const guardFailure = (p: GuardProblem): CompileResult => {
 };
 
 /**
- * Compiles the user's sources on the page's own renderer, synchronously: three builds a
- * changed program inside the check draw (guardCheck.ts), and its onShaderError hook fires
- * there. Only a program that compiled and whose loops stayed within the guard's budgets is
- * drawn in the view. A failure puts the last good sources back (their program is cached:
- * no recompile), so the view never goes black.
+ * Compiles the user's sources on the page's own renderer, without holding the page: the
+ * guard's check (guardCheck.ts) compiles the program in parallel and draws it small, and
+ * three's onShaderError hook fires at that draw. Only a program that compiled and whose
+ * loops stayed within the guard's budgets is drawn in the view. A failure puts the last good
+ * sources back (their program is cached: no recompile), so the view never goes black.
+ * The caller keeps the view from drawing while a compile is on (see session.ts).
  */
-export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => void, render: () => void, check: (s: Sources) => GuardProblem | null) {
+export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => void, render: () => void, check: (s: Sources) => Promise<GuardProblem | null>) {
   let failure: ShaderFailure | null = null;
   const stop = watchShaderErrors(renderer, (f) => (failure ??= f));
   let lastGood: Sources | null = null;
+  let disposed = false;
   const backToLastGood = () => {
     if (!lastGood) return;
     apply(lastGood);
@@ -35,7 +37,7 @@ export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => v
   return {
     lastGood: () => lastGood,
     /** `undo` (on failure, before the last good program draws again) puts back what was set for this compile. */
-    compile(sources: Sources, undo: () => void = () => {}): CompileResult {
+    async compile(sources: Sources, undo: () => void = () => {}): Promise<CompileResult> {
       failure = null;
       const unguarded = unguardedProblem(sources);
       if (unguarded) {
@@ -44,7 +46,13 @@ export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => v
         return guardFailure(unguarded);
       }
       apply(sources);
-      const tooLong = check(sources);
+      let tooLong: GuardProblem | null;
+      try {
+        tooLong = await check(sources);
+      } catch (e) {
+        tooLong = { stage: 'fragment', message: `The shader was not checked: ${(e as Error).message}.`, lines: [] };
+      }
+      if (disposed) return { ok: false, failure: { stage: 'fragment', log: 'the page was left' }, diagnostics: { vertex: [], fragment: [] }, guard: true };
       const failed = failure as ShaderFailure | null;
       if (!failed && !tooLong) {
         render();
@@ -65,11 +73,14 @@ export function createCompiler(renderer: WebGLRenderer, apply: (s: Sources) => v
      * The check again, with the program as it is (new uniform values): the problem, if the
      * values make its loops too long, or null.
      */
-    recheck: (sources: Sources): GuardProblem | null => check(sources),
+    recheck: (sources: Sources): Promise<GuardProblem | null> => check(sources),
     /** Forgets the last good sources (another material or mode). */
     reset() {
       lastGood = null;
     },
-    dispose: stop,
+    dispose() {
+      disposed = true;
+      stop();
+    },
   };
 }

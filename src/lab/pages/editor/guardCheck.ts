@@ -49,48 +49,94 @@ export function unguardedProblem(sources: Sources): GuardProblem | null {
   return null;
 }
 
+/** Resolves once the GPU process has done every command issued so far (a fence polled between tasks: the page answers meanwhile). */
+function gpuDone(gl: WebGL2RenderingContext): Promise<void> {
+  const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0)!;
+  gl.flush();
+  return new Promise((resolve, reject) => {
+    const poll = () => {
+      const status = gl.clientWaitSync(sync, 0, 0);
+      if (status === gl.TIMEOUT_EXPIRED) return void setTimeout(poll, 4);
+      gl.deleteSync(sync);
+      if (status === gl.WAIT_FAILED) reject(new Error('the GPU did not answer (the WebGL context was lost?)'));
+      else resolve();
+    };
+    poll();
+  });
+}
+
 /**
- * The check draw: the scene drawn small (CHECK_WIDTH device pixels wide) into the corner of
- * the view's own canvas with GUARD_CHECK on, and read back; the caller draws the view again
- * right after, in the same task, so the corner is never shown. The canvas, not a render
+ * Reads `width`×`height` pixels of the canvas without waiting for the GPU: into a pixel
+ * buffer, read once the fence behind it has passed, so that the page answers while the GPU
+ * process draws (a synchronous readPixels would hold the page for the whole draw).
+ */
+async function readPixelsLater(gl: WebGL2RenderingContext, width: number, height: number): Promise<Uint8Array> {
+  const buffer = gl.createBuffer();
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, buffer);
+  gl.bufferData(gl.PIXEL_PACK_BUFFER, width * height * 4, gl.STREAM_READ);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, 0);
+  gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+  try {
+    await gpuDone(gl);
+    const pixels = new Uint8Array(width * height * 4);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, buffer);
+    gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, pixels);
+    gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
+    return pixels;
+  } finally {
+    gl.deleteBuffer(buffer);
+  }
+}
+
+/**
+ * The check: the program compiled off the page's thread (three's compileAsync, then a fence;
+ * three's onShaderError fires at the check's draw), then the
+ * scene drawn small (CHECK_WIDTH device pixels wide) into the corner of the view's own
+ * canvas with GUARD_CHECK on and read back without waiting. The canvas, not a render
  * target, so that the program is the view's own (three keys a program by its output: a
- * target would make it compile a second one). Three compiles a new program here, inside
- * render. Says what was too long, or null.
+ * target would make it compile a second one). The view must not draw meanwhile (the
+ * session pauses it) and draws over the corner after. Says what was too long, or null.
  */
 export function createGuardCheck(renderer: WebGLRenderer, scene: Scene, camera: Camera) {
   const clear = new Color();
   const viewport = new Vector4();
+  let gone = false;
+  const draw = (width: number, height: number): Promise<Uint8Array> => {
+    const ratio = renderer.getPixelRatio();
+    const background = scene.background;
+    const alpha = renderer.getClearAlpha();
+    renderer.getClearColor(clear);
+    renderer.getViewport(viewport);
+    try {
+      scene.background = null;
+      renderer.setRenderTarget(null);
+      renderer.setClearColor(0x000000, 0);
+      renderer.setViewport(0, 0, width / ratio, height / ratio);
+      renderer.setScissor(0, 0, width / ratio, height / ratio);
+      renderer.setScissorTest(true);
+      GUARD_CHECK.value = true;
+      renderer.clear();
+      renderer.render(scene, camera);
+      return readPixelsLater(renderer.getContext() as WebGL2RenderingContext, width, height);
+    } finally {
+      GUARD_CHECK.value = false;
+      renderer.setScissorTest(false);
+      renderer.setViewport(viewport);
+      renderer.setClearColor(clear, alpha);
+      scene.background = background;
+    }
+  };
   return {
-    run(sources: Sources): GuardProblem | null {
+    async run(sources: Sources): Promise<GuardProblem | null> {
+      // Without KHR_parallel_shader_compile (SwiftShader has none), three's first use of a
+      // program asks for its link status, which waits for the compile: wait on a fence first.
+      await renderer.compileAsync(scene, camera);
+      await gpuDone(renderer.getContext() as WebGL2RenderingContext);
+      if (gone) throw new Error('the page was left');
       const buffer = renderer.getDrawingBufferSize(new Vector2());
       const width = Math.min(CHECK_WIDTH, buffer.x);
       const height = Math.max(1, Math.min(buffer.y, Math.round((width * buffer.y) / Math.max(1, buffer.x))));
-      const ratio = renderer.getPixelRatio();
-      const background = scene.background;
-      const alpha = renderer.getClearAlpha();
-      renderer.getClearColor(clear);
-      renderer.getViewport(viewport);
-      const pixels = new Uint8Array(width * height * 4);
-      const gl = renderer.getContext();
-      try {
-        scene.background = null;
-        renderer.setRenderTarget(null);
-        renderer.setClearColor(0x000000, 0);
-        renderer.setViewport(0, 0, width / ratio, height / ratio);
-        renderer.setScissor(0, 0, width / ratio, height / ratio);
-        renderer.setScissorTest(true);
-        GUARD_CHECK.value = true;
-        renderer.clear();
-        renderer.render(scene, camera);
-        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      } finally {
-        GUARD_CHECK.value = false;
-        renderer.setScissorTest(false);
-        renderer.setViewport(viewport);
-        renderer.setClearColor(clear, alpha);
-        scene.background = background;
-      }
-      const reading = readGuardPicture(pixels);
+      const reading = readGuardPicture(await draw(width, height));
       const stage: Stage = reading.vertexTripped ? 'vertex' : 'fragment';
       const message = guardVerdict(reading, {
         budget: budgetOf(stage),
@@ -98,6 +144,9 @@ export function createGuardCheck(renderer: WebGLRenderer, scene: Scene, camera: 
         frameLimit: FRAME_ITERATION_LIMIT,
       });
       return message ? { stage, message, lines: guardLoops(sources[stage]).lines } : null;
+    },
+    dispose() {
+      gone = true;
     },
   };
 }

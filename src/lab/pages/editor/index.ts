@@ -72,6 +72,7 @@ function mount(ctx: PageContext): () => void {
 
   session.load(targetFor(), true);
   const stop = view.loop(() => {
+    if (session.busy()) return; // a program or value not yet checked is never drawn
     stage.render();
     layout.note.textContent = `${view.renderer.info.programs?.length ?? 0} programs compiled`;
     rendered.raise();
@@ -81,6 +82,7 @@ function mount(ctx: PageContext): () => void {
     stop();
     unwireExport();
     session.dispose();
+    guard.dispose();
     gui.destroy();
     stage.dispose();
     view.dispose();

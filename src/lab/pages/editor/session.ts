@@ -19,7 +19,7 @@ export type SessionDeps = {
   renderer: WebGLRenderer;
   render(): void;
   /** The guard's check draw of the view's scene (guardCheck.ts). */
-  check(s: Sources): GuardProblem | null;
+  check(s: Sources): Promise<GuardProblem | null>;
   setMaterial(m: Material): void;
   panel(write: ReturnType<typeof createUniformWriter>['write']): UniformPanel;
 };
@@ -41,41 +41,64 @@ export interface SessionCore {
   compiles: number;
   /** The panel is showing the controls of a compile that was just checked: its writes need no check. */
   showing: boolean;
+  /** Compiles and checks queued or running: the view does not draw meanwhile (a new program or value is not drawn before its check). */
+  busy: number;
+  disposed: boolean;
 }
 
 /**
  * A control's write, checked: a uniform can be a loop's bound, so a new value is drawn by
- * the guard's check first; a value that makes the loops too long is put back and said why.
+ * the guard's check before the view draws it; a value that makes the loops too long is put
+ * back and said why. `run` queues the check behind the compiles.
  */
-function checkedWrite(s: SessionCore, written: Map<string, ControlValue>) {
+function checkedWrite(s: SessionCore, run: (task: () => Promise<void>) => void) {
+  const accepted = new Map<string, ControlValue>();
   return (c: UniformControl, v: ControlValue) => {
-    const before = written.get(c.name);
-    s.writer.write(c, v);
+    const before = accepted.get(c.name);
     if (s.showing || before === undefined || JSON.stringify(before) === JSON.stringify(v)) {
-      written.set(c.name, v);
+      s.writer.write(c, v);
+      accepted.set(c.name, v);
       return;
     }
-    const problem = s.compiler.recheck(s.compiler.lastGood() ?? s.texts);
-    if (!problem) {
-      written.set(c.name, v);
-      s.d.render(); // over the check's corner, in this task
-      return;
-    }
-    s.writer.write(c, before);
-    s.d.render();
-    const said = `${c.name} = ${JSON.stringify(v)} was not drawn: ${problem.message} ${c.name} is back to ${JSON.stringify(before)}.`;
-    s.d.layout.root.dataset.uniformGuard = String(Number(s.d.layout.root.dataset.uniformGuard ?? 0) + 1);
-    s.d.layout.log.textContent = said;
-    s.d.ctx.report([said]);
+    run(async () => {
+      const back = accepted.get(c.name)!;
+      s.writer.write(c, v);
+      const problem = await s.compiler.recheck(s.compiler.lastGood() ?? s.texts);
+      if (s.disposed) return;
+      if (!problem) accepted.set(c.name, v);
+      else {
+        s.writer.write(c, back);
+        const said = `${c.name} = ${JSON.stringify(v)} was not drawn: ${problem.message} ${c.name} is back to ${JSON.stringify(back)}.`;
+        s.d.layout.root.dataset.uniformGuard = String(Number(s.d.layout.root.dataset.uniformGuard ?? 0) + 1);
+        s.d.layout.log.textContent = said;
+        s.d.ctx.report([said]);
+      }
+      s.d.render(); // over the check's corner
+    });
   };
 }
 
 /** The editing session: the text of each stage, compiling it into the target, and what the user sees of the result. */
 export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>, startStage: Stage) {
   let timer = 0;
+  // One compile or check at a time, in order; the view is paused while any is queued.
+  let chain = Promise.resolve();
+  const run = (task: () => Promise<void>) => {
+    s.busy++;
+    chain = chain
+      .then(() => (s.disposed ? undefined : task()))
+      .catch((e: unknown) => d.ctx.report([`The shader editor failed: ${(e as Error).message}`]))
+      .finally(() => void s.busy--);
+  };
+  let compileQueued = false;
   const compile = () => {
     clearTimeout(timer);
-    compileAndShow(s);
+    if (compileQueued) return; // the queued one reads the texts when it starts
+    compileQueued = true;
+    run(async () => {
+      compileQueued = false;
+      await compileAndShow(s);
+    });
   };
   const editor = createCodeEditor(d.layout.editorHost, {
     doc: '',
@@ -100,8 +123,10 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
     notices: [],
     compiles: 0,
     showing: false,
+    busy: 0,
+    disposed: false,
   };
-  const write = checkedWrite(s, new Map());
+  const write = checkedWrite(s, run);
   const show = (stage: Stage) => {
     s.stage = stage;
     editor.setValue(s.texts[stage]);
@@ -114,20 +139,13 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
     editor, show, compile,
     /** Edits `t` from now on, starting from its originals (with the URL's edits on top when `fromUrl`). */
     load(t: ShaderTarget, fromUrl: boolean) {
-      s.target?.dispose();
-      s.writer.dispose();
-      s.target = t;
-      s.writer = createUniformWriter(t.material.uniforms);
-      d.setMaterial(t.material);
-      s.compiler.reset();
-      const start = t.originals();
-      const { sources, problems } = fromUrl ? edits.read(start) : { sources: start, problems: [] };
-      s.notices = problems;
-      s.texts = sources;
-      s.diagnostics = { vertex: [], fragment: [] };
-      show(s.stage);
-      compile();
+      run(async () => {
+        load(t, fromUrl);
+        await compileAndShow(s);
+      });
     },
+    /** A compile or check is queued or running: the view must not draw (index.ts). */
+    busy: () => s.busy > 0,
     target: () => s.target!,
     texts: () => s.texts,
     lastGood: () => s.compiler.lastGood(),
@@ -137,6 +155,7 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
       if (stage === s.stage) show(stage);
     },
     dispose() {
+      s.disposed = true;
       clearTimeout(timer);
       s.compiler.dispose();
       editor.destroy();
@@ -145,4 +164,19 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
       s.target?.dispose();
     },
   };
+
+  function load(t: ShaderTarget, fromUrl: boolean) {
+    s.target?.dispose();
+    s.writer.dispose();
+    s.target = t;
+    s.writer = createUniformWriter(t.material.uniforms);
+    d.setMaterial(t.material);
+    s.compiler.reset();
+    const start = t.originals();
+    const { sources, problems } = fromUrl ? edits.read(start) : { sources: start, problems: [] };
+    s.notices = problems;
+    s.texts = sources;
+    s.diagnostics = { vertex: [], fragment: [] };
+    show(s.stage);
+  }
 }
