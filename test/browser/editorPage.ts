@@ -57,7 +57,9 @@ export async function andCompiled(page: Page, act: () => Promise<unknown>): Prom
 
 /** The view canvas's pixels (WebGL canvas drawn into a 2D canvas; preserveDrawingBuffer keeps the frame). */
 export async function viewPixels(page: Page, selector = '.editor-canvas canvas'): Promise<Rgba> {
-  // Two animation frames: the frame after a change has been drawn.
+  // Settled (no compile or check of the editor's queued: data-busy), then two animation
+  // frames: the frame after a change has been drawn.
+  await page.waitForFunction(() => !document.querySelector('.editor-layout[data-busy]'), null, { timeout: 120_000 });
   const r = await page.evaluate(async (sel) => {
     await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
     const c = document.querySelector(sel) as HTMLCanvasElement;

@@ -83,12 +83,18 @@ export function createSession(d: SessionDeps, edits: ReturnType<typeof urlEdits>
   let timer = 0;
   // One compile or check at a time, in order; the view is paused while any is queued.
   let chain = Promise.resolve();
+  // data-busy on the layout while any is queued: the page's signal that what it shows is settled.
+  const busy = (by: number) => {
+    s.busy += by;
+    if (s.busy > 0) d.layout.root.dataset.busy = 'true';
+    else delete d.layout.root.dataset.busy;
+  };
   const run = (task: () => Promise<void>) => {
-    s.busy++;
+    busy(1);
     chain = chain
       .then(() => (s.disposed ? undefined : task()))
-      .catch((e: unknown) => d.ctx.report([`The shader editor failed: ${(e as Error).message}`]))
-      .finally(() => void s.busy--);
+      .catch((e: unknown) => void (s.disposed || d.ctx.report([`The shader editor failed: ${(e as Error).message}`])))
+      .finally(() => busy(-1));
   };
   let compileQueued = false;
   const compile = () => {
