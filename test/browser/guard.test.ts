@@ -113,19 +113,30 @@ async function good() {
 }
 
 /**
- * How long the page may stop answering during a check: 1 s, or on a machine so busy that a
- * correct shader's compile alone holds it longer (the driver's link status is a wait: no
- * KHR_parallel_shader_compile on SwiftShader), twice what that compile took in this run.
+ * How long the page may stop answering during a check: its longest task at most 1 s (or, on
+ * a machine so busy that a correct shader's compile alone holds it longer, twice that: the
+ * driver's link status is a wait, SwiftShader has no KHR_parallel_shader_compile); an
+ * answer to a script at most that plus what an idle page's answer took in this run (the
+ * round trip itself, on a shared machine).
  */
 let baselineMs = 0;
-const answerBound = () => Math.max(1000, 2 * baselineMs);
+let idleMs = 0;
+const taskBound = () => Math.max(1000, 2 * baselineMs);
+const answerBound = () => taskBound() + idleMs;
 
 const log = () => lab.page.locator('.editor-log').textContent();
 
 describe('the Shader editor bounds the loops of what it compiles', () => {
-  it('baseline: a correct shader compiled (no loop), for the figures', async () => {
+  it('baseline: an idle page’s answer and a correct shader’s compile (no loop), for the figures', async () => {
     await good();
+    for (let i = 0; i < 20; i++) {
+      const t = Date.now();
+      await lab.page.evaluate(() => 1 + 1);
+      idleMs = Math.max(idleMs, Date.now() - t);
+      await new Promise((r) => setTimeout(r, 50));
+    }
     const t = await typeThenCompile(lab.page, 'fragment', GOOD.replace('void main()', '// baseline\nvoid main()'));
+    console.log(`guard [editor, baseline] idle page: longest answer ${idleMs} ms`);
     console.log(`guard [editor, baseline] a correct shader: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
     expect(await verdict(lab.page)).toBe('ok');
     baselineMs = Math.max(t.longestTaskMs, t.worstAnswerMs);
@@ -142,6 +153,7 @@ describe('the Shader editor bounds the loops of what it compiles', () => {
       expect(seen.good).toBeGreaterThan(20_000);
       expect(seen.grey).toBe(0);
       expect(t.worstAnswerMs).toBeLessThan(answerBound());
+      expect(t.longestTaskMs).toBeLessThan(taskBound());
       expect(t.verdictMs).toBeLessThan(20_000);
     });
 
@@ -155,6 +167,7 @@ describe('the Shader editor bounds the loops of what it compiles', () => {
     expect(v).toBe('guard');
     expect(said).toContain("The vertex shader's loops ran past 256 iterations for one vertex");
     expect(t.worstAnswerMs).toBeLessThan(answerBound());
+    expect(t.longestTaskMs).toBeLessThan(taskBound());
   });
 
   it('a uniform bound raised from its control past the budget is put back, in words, and never drawn', async () => {
@@ -171,6 +184,7 @@ describe('the Shader editor bounds the loops of what it compiles', () => {
     console.log(`guard [editor, uniform control] steps = 10^7: verdict in ${t.verdictMs} ms; longest page answer ${t.worstAnswerMs} ms, longest task ${t.longestTaskMs} ms`);
     expect(await log()).toMatch(/^steps = 10000000 was not drawn: The fragment shader's loops ran past 1024 iterations .* steps is back to 10\.$/);
     expect(t.worstAnswerMs).toBeLessThan(answerBound());
+    expect(t.longestTaskMs).toBeLessThan(taskBound());
   });
 
   it('a loop heavy for a whole frame (within the budget per pixel) is refused by its estimate, in words', async () => {
