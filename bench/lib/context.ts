@@ -13,6 +13,9 @@ export interface BenchContext {
   /** Writes bench/results/<file> (or $BENCH_RESULTS_DIR/<file>: markdown, PNG …) and returns its path. */
   writeResult(file: string, content: string | Uint8Array): string;
   resultsDir: string;
+  /** The Vite server's origin, for a bench that opens the lab itself (mount.bench.ts), and the browser to open it in. */
+  baseURL: string;
+  browser: Browser;
   /** Commit, tree state, date, browser, WebGL renderer, Node, CPUs (lib/provenance.ts); date = now. */
   provenance(): Promise<Provenance>;
   close(): Promise<void>;
@@ -37,6 +40,8 @@ export async function openBenchContext(): Promise<BenchContext> {
   let webgl: Promise<WebGLInfo | null> | null = null;
   const context: BenchContext = {
     resultsDir,
+    baseURL: url,
+    browser,
     async provenance() {
       if (!webgl) {
         const p = await context.openPage(64, 64);

@@ -115,8 +115,9 @@ export function readQuery(owner: string, schema: Schema, query: URLSearchParams,
   for (const [key, text] of query) {
     if (!key.startsWith(prefix)) continue;
     const name = key.slice(prefix.length);
+    // Own keys only: a name on Object.prototype (`constructor`, `toString`) is no option.
+    if (!Object.hasOwn(schema, name)) continue;
     const spec = schema[name];
-    if (!spec) continue;
     try {
       values[name] = parseParam(owner, name, spec, text);
     } catch (e) {

@@ -35,11 +35,32 @@ const samePose = (a: Pose, b: Pose) => [...a.position, ...a.target].every((v, i)
 const triple = (v: Vector3Like): Triple => [v.x, v.y, v.z];
 const isPose = (p: unknown): p is Pose => {
   const q = p as Pose | undefined;
-  return !!q && [q.position, q.target].every((t) => Array.isArray(t) && t.length === 3 && t.every(Number.isFinite));
+  return !!q && typeof q === 'object' && [q.position, q.target].every((t) => Array.isArray(t) && t.length === 3 && t.every(Number.isFinite));
 };
+/** The lab's scenes are a few units across: a kept coordinate past this is no view of them (1e308 overflows the matrices). */
+const MAX_COORDINATE = 1e4;
+const MIN_DISTANCE = 1e-4;
+
+/** Why a kept view cannot be drawn, in words; null when it can. */
+export function undrawableView(kept: unknown): string | null {
+  const k = kept as { home?: unknown; view?: unknown } | null;
+  if (!k || typeof k !== 'object' || !isPose(k.home) || !isPose(k.view)) return 'it is not a camera position and target of three finite numbers each';
+  const { position, target } = k.view;
+  if ([...position, ...target].some((c) => Math.abs(c) > MAX_COORDINATE)) return `a coordinate is beyond ±${MAX_COORDINATE}`;
+  const d = Math.hypot(position[0] - target[0], position[1] - target[1], position[2] - target[2]);
+  if (!(d >= MIN_DISTANCE)) return 'the camera sits on the point it looks at';
+  return null;
+}
 
 /** The page id in the route (#/<id>?…): the default key a view is kept under. */
-const routeId = () => decodeURIComponent(location.hash.replace(/^#\/?/, '').split('?')[0] ?? '');
+const routeId = () => {
+  const raw = location.hash.replace(/^#\/?/, '').split('?')[0] ?? '';
+  try {
+    return decodeURIComponent(raw);
+  } catch {
+    return raw; // the shell mounts no page for such an address: only a key
+  }
+};
 
 /**
  * three's OrbitControls with the lab's view: a home view (Reset view), the user's view kept
@@ -55,7 +76,7 @@ export class LabOrbitControls extends OrbitControls {
   constructor(
     camera: PerspectiveCamera,
     canvas: HTMLElement,
-    private readonly keep: { key: string; fresh: boolean },
+    private readonly keep: { key: string; fresh: boolean; dropped?: (why: string | null) => void },
   ) {
     super(camera, canvas);
     this.addEventListener('start', () => (this.moved = true));
@@ -120,10 +141,19 @@ export class LabOrbitControls extends OrbitControls {
     this.started = true;
     if (!this.home) this.home = this.pose();
     this.zoomDriver?.rehome(this.homeDistance());
-    const kept = this.keep.key ? (readSession(this.storeKey()) as { home?: unknown; view?: unknown } | undefined) : undefined;
-    if (this.keep.fresh) this.forget();
-    else if (kept && isPose(kept.home) && isPose(kept.view) && samePose(kept.home, this.home)) {
-      this.goTo(kept.view);
+    const kept = this.keep.key ? readSession(this.storeKey()) : undefined;
+    if (this.keep.fresh) return this.forget();
+    if (kept === undefined) return;
+    // Storage is the user's to edit and may be anything: a view that cannot be drawn is dropped, in words.
+    const why = undrawableView(kept);
+    if (why !== null) {
+      this.forget();
+      this.keep.dropped?.(`The view kept for this page in this tab could not be drawn (${why}): dropped; showing the page's own view.`);
+      return;
+    }
+    const { home, view } = kept as { home: Pose; view: Pose };
+    if (samePose(home, this.home)) {
+      this.goTo(view);
       this.moved = true;
     }
   }
@@ -180,7 +210,10 @@ function resetButton(orbit: LabOrbitControls): HTMLButtonElement {
  */
 export function createOrbitCamera(view: Viewport, options: OrbitCameraOptions = {}): { camera: PerspectiveCamera; orbit: LabOrbitControls; zoom: ZoomValue } {
   const camera = new PerspectiveCamera(options.fov ?? 40, 1, options.near ?? 0.1, options.far ?? 100);
-  const orbit = new LabOrbitControls(camera, view.canvas, { key: options.key ?? routeId(), fresh: !!options.fresh });
+  const dropped = (why: string | null) => view.notice('kept-view', why);
+  const orbit = new LabOrbitControls(camera, view.canvas, { key: options.key ?? routeId(), fresh: !!options.fresh, dropped });
+  // The user moving the view has read the note about the dropped one.
+  orbit.addEventListener('start', () => dropped(null));
   orbit.enableDamping = true;
   if (options.minPolarAngle !== undefined) orbit.minPolarAngle = options.minPolarAngle;
   if (options.maxPolarAngle !== undefined) orbit.maxPolarAngle = options.maxPolarAngle;

@@ -125,4 +125,10 @@ export interface PageContext {
   setQuery(query: URLSearchParams): void;
   /** Shows problems (bad URL values, bad files…) as text; an empty list clears them. The page keeps its last good state. */
   report(messages: string[]): void;
+  /**
+   * Problems of the link itself (bad or unknown URL entries, found by createPageState): the shell
+   * keeps them in the status line beside whatever the page reports later (a compile's report),
+   * until the user changes a control or the page remounts.
+   */
+  linkProblems?(messages: string[]): void;
 }

@@ -49,13 +49,16 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
   const { values: fromUrl, errors } = readQuery(owner, schema, ctx.query, prefix);
   Object.assign(values, fromUrl);
   const messages = errors.map((e) => `${e.message} — kept the default.`);
-  if (prefix === '' || known.length) {
-    for (const key of ctx.query.keys()) {
-      if (key === 'demo') continue;
-      const mine = key.startsWith(prefix) && key.slice(prefix.length) in schema;
-      if (!mine && !known.some((k) => key.startsWith(k))) messages.push(`URL: unknown setting "${key}" ignored.`);
-    }
+  // Each key is reported by the state that owns its prefix: the page's own state (prefix '') the
+  // keys of no known prefix, a prefixed state (a material's 'm.') the keys under its prefix.
+  // Own keys only: `constructor`, `__proto__`, `toString` are unknown like any other name.
+  for (const key of ctx.query.keys()) {
+    if (key === 'demo' || !key.startsWith(prefix)) continue;
+    if (Object.hasOwn(schema, key.slice(prefix.length))) continue;
+    if (prefix === '' && known.some((k) => key.startsWith(k))) continue;
+    messages.push(`URL: unknown setting "${shownKey(key)}" ignored.`);
   }
+  ctx.linkProblems?.(messages);
   const implied = impliedTexts(ctx, schema, prefix, defaults(owner, schema));
   // A refusal this state reported: the next value it takes clears it from the status line.
   let refused = false;
@@ -78,7 +81,8 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
       }
     },
     save() {
-      const q = new URLSearchParams(location.hash.split('?')[1] ?? '');
+      const cut = location.hash.indexOf('?');
+      const q = new URLSearchParams(cut < 0 ? '' : location.hash.slice(cut + 1));
       for (const [name, spec] of Object.entries(schema)) {
         const key = prefix + name;
         const text = formatParam(spec, values[name]);
@@ -99,6 +103,9 @@ export function createPageState(ctx: PageContext, owner: string, schema: Schema,
   };
   return state;
 }
+
+/** A key as a message shows it: a hostile link's key can be any length. */
+const shownKey = (key: string) => (key.length > 60 ? `${key.slice(0, 60)}… (${key.length} characters)` : key);
 
 /** A kept value as the user sees it (a colour as its hex text, not "a Color"). */
 function shown(spec: ParamSpec | undefined, value: ParamValue): string {

@@ -1,19 +1,32 @@
 import { el } from './dom';
 import { isModified, resolveDemoLink, withoutDemo } from './demoLink';
 import type { LabPage, PageContext, Preset } from './page';
+import { showNotFound, shownAddress } from './notFound';
 import { buildShell, type ShellDom } from './shellDom';
 
-/** Route in the hash: #/<page id>?<state>. Nothing from it is ever written as HTML. */
-function parseHash(): { id: string; query: URLSearchParams } {
+/**
+ * Route in the hash: #/<page id>?<state>. Nothing from it is ever written as HTML. A page id
+ * that does not decode (a cut escape, `%E0%A4%A`) comes back as `undecodable`, never as a throw.
+ */
+function parseHash(): { id: string; query: URLSearchParams; undecodable?: string } {
   const h = location.hash.replace(/^#\/?/, '');
-  const [id, q] = [h.split('?')[0], h.split('?').slice(1).join('?')];
-  return { id: decodeURIComponent(id), query: new URLSearchParams(q) };
+  const cut = h.indexOf('?');
+  const raw = cut < 0 ? h : h.slice(0, cut);
+  const query = new URLSearchParams(cut < 0 ? '' : h.slice(cut + 1));
+  try {
+    return { id: decodeURIComponent(raw), query };
+  } catch {
+    return { id: raw, query, undecodable: raw };
+  }
 }
 
 const hashOf = (page: LabPage, q: URLSearchParams) => `#/${page.id}${q.toString() ? `?${q.toString()}` : ''}`;
 
+/** What the frame says above the not-found view (src/lab/core/notFound.ts). */
+const NO_PAGE = { title: 'No such page', description: 'This address names no page of the lab: choose one in the navigation.' } as const;
+
 /** The page's own text, or the demo's title and text, marked "(modified)" with a way back once a control changed it. */
-function describe(dom: ShellDom, page: LabPage, preset: Preset | undefined, modified: boolean): void {
+function describe(dom: ShellDom, page: Pick<LabPage, 'description'>, preset: Preset | undefined, modified: boolean): void {
   dom.description.demo.textContent = preset ? preset.title : '';
   dom.description.modified.textContent = preset && modified ? '(modified)' : '';
   dom.description.modified.title = preset && modified ? `The demo "${preset.title}", changed by a control or the link` : '';
@@ -50,29 +63,68 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
   }
 
   let unmount: (() => void) | null = null;
-  const report = (messages: string[]) => {
+  // The status line: the shell's findings about the link (until the page rewrites the URL), the
+  // page state's (bad URL values: until the user changes a control) and the page's own report.
+  let shellProblems: string[] = [];
+  let linkProblems: string[] = [];
+  let pageMessages: string[] = [];
+  const show = () => {
+    const messages = [...new Set([...shellProblems, ...linkProblems, ...pageMessages])];
     dom.status.replaceChildren(...messages.map((m) => el('div', 'lab-status-error', m)));
     dom.status.classList.toggle('has-errors', messages.length > 0);
   };
+  // A control the user changed is the link's values left behind: its problems go (the page's own stay).
+  const userChanged = (e: Event) => {
+    if (!e.isTrusted || !linkProblems.length) return;
+    pageMessages = pageMessages.filter((m) => !linkProblems.includes(m));
+    linkProblems = [];
+    show();
+  };
+  dom.panel.addEventListener('change', userChanged);
 
-  const mount = () => {
-    const { id, query } = parseHash();
-    const page = pages.find((p) => p.id === id) ?? pages[0];
-    if (!page) return;
+  const clear = () => {
     unmount?.();
     unmount = null;
+    current = null;
     dom.viewport.replaceChildren();
     dom.panel.replaceChildren();
-    report([]);
-    const link = resolveDemoLink(query, page.presets ?? []);
-    let shellProblems = [...(id && id !== page.id ? [`No page "${id}"; showing ${page.title}.`] : []), ...link.problems];
-    current = { page, preset: link.preset };
+    shellProblems = [];
+    linkProblems = [];
+    pageMessages = [];
+    show();
+  };
+
+  const setActive = (page: LabPage | null) => {
     for (const [pid, a] of tabs) {
-      a.classList.toggle('active', pid === page.id);
-      if (pid === page.id) a.setAttribute('aria-current', 'page');
+      a.classList.toggle('active', pid === page?.id);
+      if (pid === page?.id) a.setAttribute('aria-current', 'page');
       else a.removeAttribute('aria-current');
     }
-    tabs.get(page.id)?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+    if (page) tabs.get(page.id)?.scrollIntoView({ block: 'nearest', inline: 'nearest' });
+  };
+
+  /** An address that names no page: said in words, with every page to go to; nothing is mounted. */
+  const notFound = (problem: string) => {
+    setActive(null);
+    dom.title.textContent = NO_PAGE.title;
+    dom.presetSelect.replaceChildren();
+    dom.presetSelect.disabled = true;
+    describe(dom, NO_PAGE, undefined, false);
+    shellProblems = [problem];
+    show();
+    unmount = showNotFound(dom.viewport, pages, problem);
+  };
+
+  const mount = () => {
+    const { id, query, undecodable } = parseHash();
+    clear();
+    if (undecodable !== undefined) return notFound(`The address "#/${shownAddress(undecodable)}" does not decode (a broken %-escape), so it names no page.`);
+    const page = id ? pages.find((p) => p.id === id) : pages[0];
+    if (!page) return pages.length ? notFound(`No page "${shownAddress(id)}" in this lab (pages: ${pages.map((p) => p.id).join(', ')}).`) : undefined;
+    const link = resolveDemoLink(query, page.presets ?? []);
+    shellProblems = link.problems;
+    current = { page, preset: link.preset };
+    setActive(page);
     dom.title.textContent = page.title;
     fillPresets(dom.presetSelect, page);
     describe(dom, page, link.preset, link.modified);
@@ -93,15 +145,21 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
         shellProblems = [];
         describe(dom, page, link.preset, isModified(ordered));
       },
-      // The shell's own findings about the URL stay beside the page's, until the page rewrites the URL.
-      report: (messages) => report([...shellProblems, ...messages]),
+      report(messages) {
+        pageMessages = messages;
+        show();
+      },
+      linkProblems(messages) {
+        linkProblems = [...linkProblems, ...messages];
+        show();
+      },
     };
     try {
       unmount = page.mount(ctx);
     } catch (e) {
       ctx.report([`${page.title} failed to start: ${(e as Error).message}`]);
     }
-    if (shellProblems.length && !dom.status.children.length) report(shellProblems);
+    show();
   };
 
   dom.presetSelect.addEventListener('change', () => {

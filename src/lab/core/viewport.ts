@@ -1,4 +1,5 @@
 import { WebGLRenderer } from 'three';
+import { releaseRenderer, watchContext, type ContextWatch } from './glContext';
 import { createMagnifier, type Magnifier } from './magnifier';
 import './view.css';
 
@@ -19,7 +20,35 @@ export interface Viewport {
   beforeFrame(cb: () => void): void;
   /** Calls `frame` on every animation frame until the returned function is called. */
   loop(frame: (timeMs: number) => void): () => void;
+  /** The canvas's WebGL context: lost or not, and when that changes (the loop draws nothing while it is lost). */
+  context: ContextWatch;
+  /** Called once the context is restored and three has rebuilt its state: redraw what is not redrawn every frame, remake what lived in the old context. */
+  onRestored(cb: () => void): void;
+  /** A line of text over the view (textContent), kept under `key` until set to null: the context lost, a kept view dropped. */
+  notice(key: string, text: string | null): void;
+  /** Disposes the renderer and gives its context back to the browser. */
   dispose(): void;
+}
+
+const LOST_TEXT = 'The browser took this view’s WebGL context away (a GPU reset, or too many views open): nothing is drawn until it gives it back. Nothing you set is lost.';
+
+/** The viewport's lines of text over the picture (role=status: read out as they come). */
+function noticeBox(host: HTMLElement) {
+  const box = document.createElement('div');
+  box.className = 'view-notice';
+  box.setAttribute('role', 'status');
+  box.hidden = true;
+  host.append(box);
+  const lines = new Map<string, string>();
+  return {
+    box,
+    set(key: string, text: string | null) {
+      if (text === null) lines.delete(key);
+      else lines.set(key, text);
+      box.replaceChildren(...[...lines.values()].map((t) => Object.assign(document.createElement('p'), { textContent: t })));
+      box.hidden = lines.size === 0;
+    },
+  };
 }
 
 /** A canvas that fills `host` and keeps its renderer sized to it, with the viewport's toolbar. */
@@ -41,15 +70,32 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   renderer.setPixelRatio(pixelRatio);
   const listeners: ((w: number, h: number) => void)[] = [];
   const before: (() => void)[] = [];
+  const restored: (() => void)[] = [];
+  const notices = noticeBox(host);
+  const context = watchContext(renderer);
+  context.onChange((lost) => {
+    notices.set('context', lost ? LOST_TEXT : null);
+    if (!lost) for (const r of restored) r();
+  });
   const size = () => ({ width: Math.max(1, host.clientWidth), height: Math.max(1, host.clientHeight) });
   const resize = () => {
+    resizeDue = false;
     const { width, height } = size();
     renderer.setSize(width, height, false);
     for (const l of listeners) l(width, height);
   };
+  // A storm of size changes costs one resize per animation frame, done just before that frame's
+  // draw (a resize clears the canvas: done after it, the picture would flash empty).
+  let resizeDue = false;
+  let loops = 0;
+  const resizeSoon = () => {
+    if (resizeDue) return;
+    resizeDue = true;
+    if (!loops) requestAnimationFrame(() => resizeDue && resize());
+  };
   const magnifier = createMagnifier(renderer, canvas, pixelRatio, resize);
   tools.append(magnifier.control);
-  const observer = new ResizeObserver(resize);
+  const observer = new ResizeObserver(resizeSoon);
   observer.observe(host);
   resize();
   let frames = new Set<number>();
@@ -70,9 +116,15 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     },
     loop(frame) {
       let id = 0;
+      let running = true;
+      loops++;
       const tick = (t: number) => {
-        for (const b of before) b();
-        frame(t);
+        if (resizeDue) resize();
+        // Lost, the context draws nothing and reads back zeros: the page waits for it.
+        if (!context.lost) {
+          for (const b of before) b();
+          frame(t);
+        }
         frames.delete(id);
         id = requestAnimationFrame(tick);
         frames.add(id);
@@ -80,17 +132,25 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
       id = requestAnimationFrame(tick);
       frames.add(id);
       return () => {
+        if (running) loops--;
+        running = false;
         cancelAnimationFrame(id);
         frames.delete(id);
       };
     },
+    context,
+    onRestored(cb) {
+      restored.push(cb);
+    },
+    notice: (key, text) => notices.set(key, text),
     dispose() {
       for (const id of frames) cancelAnimationFrame(id);
       frames = new Set();
       observer.disconnect();
-      renderer.dispose();
+      releaseRenderer(renderer, context);
       canvas.remove();
       tools.remove();
+      notices.box.remove();
     },
   };
 }

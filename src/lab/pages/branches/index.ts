@@ -9,7 +9,7 @@ import { costTableView } from './costTable';
 import { presets } from './presets';
 import { branchMaterial, fullScreenQuad } from './shaders';
 import { BRANCHES_PAGE_SCHEMA, type BranchVariant } from './state';
-import { lectureCases, measureCosts } from './timing';
+import { lectureCases, measureCosts, MeasurementAborted } from './timing';
 
 /** The page's "rendered" signal (document.body.dataset.rendered), raised once a mount's first frame is drawn. */
 export const RENDERED_SIGNAL = 'branches';
@@ -17,12 +17,19 @@ export const RENDERED_SIGNAL = 'branches';
 function mount(ctx: PageContext): () => void {
   const state = createPageState(ctx, 'Branches page', BRANCHES_PAGE_SCHEMA);
   ctx.report(state.problems);
-  const view = createViewport(ctx.viewport, { antialias: false });
+  // The picture and the cost table side by side: the table never covers what it measures.
+  const layout = document.createElement('div');
+  layout.className = 'branches-layout';
+  const picture = document.createElement('div');
+  picture.className = 'branches-picture';
+  layout.append(picture);
+  ctx.viewport.append(layout);
+  const view = createViewport(picture, { antialias: false });
   const rendered = renderedSignal(RENDERED_SIGNAL);
   const quad = fullScreenQuad();
   const scene = new Scene().add(quad);
   const camera = new OrthographicCamera();
-  const costs = costTableView(ctx.viewport);
+  const costs = costTableView(layout);
 
   let dirty = true;
   const apply = () => {
@@ -38,15 +45,34 @@ function mount(ctx: PageContext): () => void {
   addSchemaControls(gui, BRANCHES_PAGE_SCHEMA, state.values, state.control(apply));
 
   let alive = true;
+  // One measurement at a time; the context's loss stops it (its timer queries die with that context).
+  let running: AbortController | null = null;
   const measure = async () => {
+    running?.abort();
+    const run = (running = new AbortController());
     costs.measuring();
-    const table = await measureCosts(view.renderer, lectureCases(state.values.work as number));
-    if (!alive) return;
-    costs.show(table);
-    dirty = true; // the measurement drew into its own target; draw the picture again
-    document.body.dataset.measured = RENDERED_SIGNAL;
+    try {
+      const table = await measureCosts(view.renderer, lectureCases(state.values.work as number), { signal: run.signal });
+      if (!alive || run.signal.aborted) return;
+      costs.show(table);
+      document.body.dataset.measured = RENDERED_SIGNAL;
+    } catch (e) {
+      if (!(e instanceof MeasurementAborted)) throw e;
+      if (alive && run === running) costs.stopped(e.message);
+    } finally {
+      if (run === running) running = null;
+      dirty = true; // the measurement drew into its own target; draw the picture again
+    }
   };
   costs.button.addEventListener('click', () => void measure());
+  view.context.onChange((lost) => {
+    if (lost) running?.abort();
+  });
+  // three rebuilt its state in the new context: the picture is drawn again, the costs measured again there.
+  view.onRestored(() => {
+    dirty = true;
+    void measure();
+  });
 
   let first = true;
   const stop = view.loop(() => {
@@ -60,6 +86,7 @@ function mount(ctx: PageContext): () => void {
 
   return () => {
     alive = false;
+    running?.abort();
     delete document.body.dataset.measured;
     rendered.clear();
     stop();
@@ -68,6 +95,7 @@ function mount(ctx: PageContext): () => void {
     quad.material.dispose();
     quad.geometry.dispose();
     view.dispose();
+    layout.remove();
   };
 }
 

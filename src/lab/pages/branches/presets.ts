@@ -10,7 +10,7 @@ export const presets: Preset[] = [
     id: 'if-else',
     title: 'if (x > .5) { big } else { small }',
     description:
-      "Left of the middle the small path, right of it the big one. Pixels run in lock-step groups: where a group straddles the edge it runs both. The table below measures what each way costs.",
+      "Left of the middle the small path, right of it the big one. Pixels run in lock-step groups: where a group straddles the edge it runs both. The table beside the picture measures what each way costs.",
     state: { variant: 'if on a pixel value', condition: 'halves' },
     // The two halves are the two paths: they must look different.
     claim: { kind: 'regionsDiffer', a: LEFT, b: { rect: RIGHT, mirror: true }, rmse: 30 },

@@ -6,11 +6,24 @@ export interface CostCase {
   name: string;
   shader: BranchShader;
 }
+/** A median with its spread: the interquartile range (the middle half of the rounds). */
+export interface Spread {
+  median: number;
+  low: number;
+  high: number;
+}
 export interface CostRow {
   name: string;
-  /** ms per full-screen draw, one per round. */
+  /** ms per full-screen draw, one per round (a round whose GPU query was disjoint is left out). */
   samples: number[];
   median: number;
+  /** ms per draw: median and interquartile range over the rounds. */
+  ms: Spread;
+  /**
+   * × the big path everywhere, paired round by round (this case's sample over the big path's
+   * sample of the same round, drawn just before or after it): drift over the run cancels out.
+   */
+  ratio: Spread;
 }
 export interface CostTable {
   rows: CostRow[];
@@ -18,23 +31,36 @@ export interface CostTable {
   source: 'timer query' | 'frame time';
   size: number;
   draws: number;
+  rounds: number;
 }
 
-const median = (xs: number[]) => {
+/** The measurement stopped: its context was lost (its queries belong to that context: none is read again). */
+export class MeasurementAborted extends Error {}
+
+/** The q-quantile of xs (linear between order statistics). */
+function quantile(xs: number[], q: number): number {
+  if (!xs.length) return NaN;
   const s = [...xs].sort((a, b) => a - b);
-  return s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
-};
+  const i = (s.length - 1) * q;
+  const lo = Math.floor(i);
+  return s[lo] + (s[Math.min(lo + 1, s.length - 1)] - s[lo]) * (i - lo);
+}
+export const spreadOf = (xs: number[]): Spread => ({ median: quantile(xs, 0.5), low: quantile(xs, 0.25), high: quantile(xs, 0.75) });
 const nextFrame = () => new Promise((r) => setTimeout(r, 0));
 
 type TimerExt = { TIME_ELAPSED_EXT: number; GPU_DISJOINT_EXT: number };
 
 /** ms for `draws` draws, by the GPU's clock (null when the query was disjoint: dropped). */
-async function timed(gl: WebGL2RenderingContext, ext: TimerExt, draw: () => void): Promise<number | null> {
+async function timed(gl: WebGL2RenderingContext, ext: TimerExt, draw: () => void, signal?: AbortSignal): Promise<number | null> {
   const q = gl.createQuery()!;
   gl.beginQuery(ext.TIME_ELAPSED_EXT, q);
   draw();
   gl.endQuery(ext.TIME_ELAPSED_EXT);
-  while (!gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) await nextFrame();
+  while (!gl.getQueryParameter(q, gl.QUERY_RESULT_AVAILABLE)) {
+    await nextFrame();
+    // A lost context never makes the result available; a restored one does not know this query.
+    if (signal?.aborted || gl.isContextLost()) throw new MeasurementAborted('the WebGL context was lost while measuring');
+  }
   const ns = gl.getQueryParameter(q, gl.QUERY_RESULT) as number;
   const disjoint = gl.getParameter(ext.GPU_DISJOINT_EXT) as boolean;
   gl.deleteQuery(q);
@@ -52,10 +78,16 @@ function wall(gl: WebGL2RenderingContext, draw: () => void): number {
 
 /**
  * The cost of each case, drawn `draws` times per sample into a size × size target, the cases
- * interleaved round by round (ABC ABC …) so that drift hits them alike; medians per case.
- * `wallClock` times to a finished frame even where the GPU timer exists (to cross-check it).
+ * interleaved round by round (ABC ABC …) so that drift hits them alike; per case the median and
+ * interquartile range of its samples, and of its ratio to the big path (`cases[1]`) paired
+ * within each round. `wallClock` times to a finished frame even where the GPU timer exists (to
+ * cross-check it). `signal` (aborted when the context is lost) stops it with MeasurementAborted.
  */
-export async function measureCosts(renderer: WebGLRenderer, cases: CostCase[], { size = 256, rounds = 9, draws = 4, wallClock = false } = {}): Promise<CostTable> {
+export async function measureCosts(
+  renderer: WebGLRenderer,
+  cases: CostCase[],
+  { size = 256, rounds = 9, draws = 4, wallClock = false, signal }: { size?: number; rounds?: number; draws?: number; wallClock?: boolean; signal?: AbortSignal } = {},
+): Promise<CostTable> {
   const gl = renderer.getContext() as WebGL2RenderingContext;
   const ext = wallClock ? null : (gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerExt | null);
   const target = new WebGLRenderTarget(size, size);
@@ -63,24 +95,32 @@ export async function measureCosts(renderer: WebGLRenderer, cases: CostCase[], {
   const quad = fullScreenQuad();
   const scene = new Scene().add(quad);
   const materials = cases.map((c) => branchMaterial(c.shader));
-  const samples = cases.map((): number[] => []);
+  // perRound[round][case]: ms per draw, null where the GPU query was disjoint.
+  const perRound: (number | null)[][] = [];
   const previous = renderer.getRenderTarget();
+  const check = () => {
+    if (signal?.aborted || gl.isContextLost()) throw new MeasurementAborted('the WebGL context was lost while measuring');
+  };
   renderer.setRenderTarget(target);
   try {
     for (let round = -1; round < rounds; round++) {
+      const row: (number | null)[] = [];
       for (let i = 0; i < cases.length; i++) {
         quad.material = materials[i];
         const draw = () => {
           for (let d = 0; d < draws; d++) renderer.render(scene, camera);
         };
+        check();
         if (round < 0) {
           wall(gl, draw); // compiles and warms up, untimed
           continue;
         }
-        const ms = ext ? await timed(gl, ext, draw) : wall(gl, draw);
-        if (ms !== null) samples[i].push(ms / draws);
+        const ms = ext ? await timed(gl, ext, draw, signal) : wall(gl, draw);
+        check();
+        row.push(ms === null ? null : ms / draws);
         await nextFrame();
       }
+      if (round >= 0) perRound.push(row);
     }
   } finally {
     renderer.setRenderTarget(previous);
@@ -88,7 +128,25 @@ export async function measureCosts(renderer: WebGLRenderer, cases: CostCase[], {
     quad.geometry.dispose();
     target.dispose();
   }
-  return { rows: cases.map((c, i) => ({ name: c.name, samples: samples[i], median: median(samples[i]) })), source: ext ? 'timer query' : 'frame time', size, draws };
+  const rows = cases.map((c, i) => {
+    const samples = perRound.map((r) => r[i]).filter((x): x is number => x !== null);
+    const ratios = perRound.filter((r) => r[i] !== null && r[1] !== null && r[1] > 0).map((r) => r[i]! / r[1]!);
+    const ms = spreadOf(samples);
+    return { name: c.name, samples, median: ms.median, ms, ratio: spreadOf(ratios) };
+  });
+  return { rows, source: ext ? 'timer query' : 'frame time', size, draws, rounds };
+}
+
+/** The ways the lecture orders, each cheaper than the next (by the median of its paired ratios): the table's verdict. */
+export const VERDICT_ORDER = [
+  { cheaper: 0, dearer: 2, why: 'the small path everywhere is cheaper than the halves' },
+  { cheaper: 2, dearer: 3, why: 'the halves (groups that agree run one path) are cheaper than every other pixel (every group runs both)' },
+  { cheaper: 2, dearer: 4, why: 'the if on halves is cheaper than the built-ins on halves (which compute both paths everywhere)' },
+] as const;
+
+/** Which of the lecture's orderings the table shows (true: holds), in words. */
+export function verdictOf(t: CostTable): { holds: boolean; why: string }[] {
+  return VERDICT_ORDER.map((v) => ({ holds: t.rows[v.cheaper].ratio.median < t.rows[v.dearer].ratio.median, why: v.why }));
 }
 
 /** The lecture's comparison: one path everywhere, both paths by a branch (coherent and divergent), and by built-ins. */
