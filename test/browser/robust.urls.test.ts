@@ -111,3 +111,25 @@ describe.each(PAGE_IDS)('hostile addresses on the %s page', (id) => {
     }
   });
 });
+
+describe("the editor's URL problems", () => {
+  it('stay beside its compile report: after the first compile and after the Compile button, until a control is changed', async () => {
+    const { page } = tab;
+    await go(page, '#/editor?shape=cube7&lights=maybe&toString=1');
+    expect(await renders(page, 'editor')).toBe(true);
+    await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('[data-compiles]')?.dataset.compiles ?? 0) >= 1, null, { timeout: 60_000 });
+    const said = async () => (await statusLines(page)).join('\n');
+    for (const when of ['after the first compile', 'after the Compile button']) {
+      if (when !== 'after the first compile') {
+        const n = await page.evaluate(() => Number(document.querySelector<HTMLElement>('[data-compiles]')!.dataset.compiles));
+        await page.locator('.editor-compile').click();
+        await page.waitForFunction((k) => Number(document.querySelector<HTMLElement>('[data-compiles]')!.dataset.compiles) > k, n, { timeout: 60_000 });
+      }
+      const status = await said();
+      expect(status, when).toContain('"shape" got "cube7"');
+      expect(status, when).toContain('"lights"');
+      expect(status, when).toContain('unknown setting "toString"');
+    }
+    expect(tab.errors).toEqual([]);
+  });
+});

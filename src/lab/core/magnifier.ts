@@ -51,7 +51,9 @@ export function createMagnifier(renderer: WebGLRenderer, canvas: HTMLCanvasEleme
   const parse = (value: unknown): Magnification | null => (MAGNIFICATIONS as readonly number[]).includes(Number(value)) ? (Number(value) as Magnification) : null;
 
   select.addEventListener('change', () => apply(parse(select.value) ?? 1, true, true));
-  const kept = parse(readSession(STORE_KEY));
+  // Storage is anyone's to edit: only a number is a kept choice (`[8]` or `"8"` would coerce).
+  const stored = readSession(STORE_KEY);
+  const kept = typeof stored === 'number' ? parse(stored) : null;
   if (kept && kept > 1) apply(kept, false, false);
 
   return {

@@ -8,7 +8,8 @@ export function renderedSignal(id: string): { raise(): void; clear(): void } {
   let raised = false;
   return {
     raise() {
-      if (raised) return;
+      // A compile pass (viewport.ts) draws nothing: the frame that raises is the one after it.
+      if (raised || compiling > 0) return;
       raised = true;
       document.body.dataset.rendered = id;
     },
@@ -16,5 +17,17 @@ export function renderedSignal(id: string): { raise(): void; clear(): void } {
       if (raised) delete document.body.dataset.rendered;
       raised = false;
     },
+  };
+}
+
+let compiling = 0;
+
+/** While held, no page raises its rendered signal (its frame compiled programs and drew nothing). Returns the release. */
+export function holdRendered(): () => void {
+  compiling++;
+  let held = true;
+  return () => {
+    if (held) compiling--;
+    held = false;
   };
 }

@@ -1,5 +1,7 @@
 import { WebGLRenderer } from 'three';
+import { compilePass, programsReady } from './compilePass';
 import { releaseRenderer, watchContext, type ContextWatch } from './glContext';
+import { holdRendered } from './renderedSignal';
 import { createMagnifier, type Magnifier } from './magnifier';
 import './view.css';
 
@@ -22,8 +24,18 @@ export interface Viewport {
   loop(frame: (timeMs: number) => void): () => void;
   /** The canvas's WebGL context: lost or not, and when that changes (the loop draws nothing while it is lost). */
   context: ContextWatch;
-  /** Called once the context is restored and three has rebuilt its state: redraw what is not redrawn every frame, remake what lived in the old context. */
+  /**
+   * Called when what was drawn before is gone: once the context is restored (three has rebuilt
+   * its state), and after a compile pass (which drew nothing). Redraw what is not redrawn every
+   * frame, remake what lived in the old context.
+   */
   onRestored(cb: () => void): void;
+  /**
+   * The next frame is a compile pass (core/compilePass.ts): its draws start compiling their
+   * programs in parallel and draw nothing; frames resume, and the rendered signal may rise, once
+   * every program is linked, with a progress line meanwhile. The loop's first frame is one.
+   */
+  precompile(): void;
   /** A line of text over the view (textContent), kept under `key` until set to null: the context lost, a kept view dropped. */
   notice(key: string, text: string | null): void;
   /** Disposes the renderer and gives its context back to the browser. */
@@ -84,6 +96,45 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     renderer.setSize(width, height, false);
     for (const l of listeners) l(width, height);
   };
+  // The first frame of a mount compiles its programs in parallel instead of drawing.
+  let compileDue = true;
+  let compiling = false;
+  let disposed = false;
+  const compileFrame = (frame: () => void) => {
+    compileDue = false;
+    compiling = true;
+    const release = holdRendered();
+    let finished = false;
+    // redraw: the pass drew nothing, so what pages draw once (not every frame) is drawn again.
+    const end = (redraw: boolean) => {
+      if (finished) return;
+      finished = true;
+      compiling = false;
+      release();
+      notices.set('compile', null);
+      if (redraw && !disposed) for (const r of restored) r();
+    };
+    let pass: ReturnType<typeof compilePass>;
+    try {
+      pass = compilePass(renderer, frame);
+    } catch (e) {
+      end(false);
+      throw e;
+    }
+    const progress = () => {
+      if (finished || disposed) return;
+      const { ready, total } = programsReady(renderer, pass.materials);
+      notices.set('compile', total ? `compiling ${Math.min(ready + 1, total)} of ${total} programs` : null);
+      setTimeout(progress, 50);
+    };
+    progress();
+    // A lost context never finishes compiling: the pass ends there, and the restore redraws.
+    const stopOnLoss = context.onChange((lost) => lost && end(false));
+    void pass.done.then(() => {
+      stopOnLoss();
+      end(true);
+    });
+  };
   // A storm of size changes costs one resize per animation frame, done just before that frame's
   // draw (a resize clears the canvas: done after it, the picture would flash empty).
   let resizeDue = false;
@@ -121,9 +172,10 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
       const tick = (t: number) => {
         if (resizeDue) resize();
         // Lost, the context draws nothing and reads back zeros: the page waits for it.
-        if (!context.lost) {
+        if (!context.lost && !compiling) {
           for (const b of before) b();
-          frame(t);
+          if (compileDue) compileFrame(() => frame(t));
+          else frame(t);
         }
         frames.delete(id);
         id = requestAnimationFrame(tick);
@@ -143,7 +195,11 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
       restored.push(cb);
     },
     notice: (key, text) => notices.set(key, text),
+    precompile() {
+      compileDue = true;
+    },
     dispose() {
+      disposed = true;
       for (const id of frames) cancelAnimationFrame(id);
       frames = new Set();
       observer.disconnect();

@@ -103,6 +103,13 @@ export async function measureCosts(
   };
   renderer.setRenderTarget(target);
   try {
+    // Compiled in parallel first (three's compileAsync, KHR_parallel_shader_compile): the
+    // warm-up round then does not block the page on each program's link.
+    for (const m of materials) {
+      quad.material = m;
+      await renderer.compileAsync(scene, camera);
+      check();
+    }
     for (let round = -1; round < rounds; round++) {
       const row: (number | null)[] = [];
       for (let i = 0; i < cases.length; i++) {

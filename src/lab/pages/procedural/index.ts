@@ -47,6 +47,7 @@ function mount(ctx: PageContext): () => void {
     heatmap.invalidate();
   };
   view.onResize(viewChanged);
+  view.onRestored(viewChanged); // the heat map's truth lived in the lost context
   orbit.addEventListener('change', viewChanged);
 
   const scene = createScene();

@@ -44,7 +44,8 @@ function mount(ctx: PageContext): () => void {
 
   let alive = true;
   let models: Group[] | null = null;
-  void addModels(scene, materials, problems, () => alive).then((m) => ((models = m), apply()));
+  // The models' programs are compiled in parallel before they are first drawn (a compile pass).
+  void addModels(scene, materials, problems, () => alive).then((m) => ((models = m), apply(), view.precompile()));
 
   let frames = 0;
   const parts = { renderer: view.renderer, scene, camera, split, materials, problems };
