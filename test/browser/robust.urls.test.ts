@@ -130,6 +130,10 @@ describe("the editor's URL problems", () => {
       expect(status, when).toContain('"lights"');
       expect(status, when).toContain('unknown setting "toString"');
     }
+    // A control changed: the link's values are left behind, and so are its problems.
+    await page.locator('.lab-panel .lil-controller[data-option="shape"] select').selectOption('plane');
+    await page.waitForFunction(() => !(document.querySelector('.lab-status')?.textContent ?? '').includes('cube7'), null, { timeout: 30_000 });
+    expect(await said()).not.toContain('toString');
     expect(tab.errors).toEqual([]);
   });
 });

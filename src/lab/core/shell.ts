@@ -75,7 +75,7 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
   };
   // A control the user changed is the link's values left behind: its problems go (the page's own stay).
   const userChanged = (e: Event) => {
-    if (!e.isTrusted || !linkProblems.length) return;
+    if (!linkProblems.length || !(e.target instanceof HTMLElement)) return;
     pageMessages = pageMessages.filter((m) => !linkProblems.includes(m));
     linkProblems = [];
     show();

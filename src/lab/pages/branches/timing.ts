@@ -101,13 +101,21 @@ export async function measureCosts(
   const check = () => {
     if (signal?.aborted || gl.isContextLost()) throw new MeasurementAborted('the WebGL context was lost while measuring');
   };
-  renderer.setRenderTarget(target);
+  // The target is bound only while this measurement draws: between its awaits the page draws its picture to the canvas.
+  const into = <T>(f: () => T): T => {
+    renderer.setRenderTarget(target);
+    try {
+      return f();
+    } finally {
+      renderer.setRenderTarget(previous);
+    }
+  };
   try {
     // Compiled in parallel first (three's compileAsync, KHR_parallel_shader_compile): the
     // warm-up round then does not block the page on each program's link.
     for (const m of materials) {
       quad.material = m;
-      await renderer.compileAsync(scene, camera);
+      await into(() => renderer.compileAsync(scene, camera));
       check();
     }
     for (let round = -1; round < rounds; round++) {
@@ -119,10 +127,11 @@ export async function measureCosts(
         };
         check();
         if (round < 0) {
-          wall(gl, draw); // compiles and warms up, untimed
+          into(() => wall(gl, draw)); // warms up, untimed
           continue;
         }
-        const ms = ext ? await timed(gl, ext, draw, signal) : wall(gl, draw);
+        // The query's result is awaited with the target unbound: the GPU's clock counted only the draws.
+        const ms = ext ? await into(() => timed(gl, ext, draw, signal)) : into(() => wall(gl, draw));
         check();
         row.push(ms === null ? null : ms / draws);
         await nextFrame();
@@ -130,7 +139,6 @@ export async function measureCosts(
       if (round >= 0) perRound.push(row);
     }
   } finally {
-    renderer.setRenderTarget(previous);
     materials.forEach((m) => m.dispose());
     quad.geometry.dispose();
     target.dispose();
