@@ -2,7 +2,7 @@ import { PerspectiveCamera, Spherical, Vector3, type Vector3Like } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { bindCameraKeys } from './cameraKeys';
 import { createZoom, type ZoomDriver, type ZoomOptions, type ZoomValue } from './cameraZoom';
-import { readSession, writeSession } from './sessionStore';
+import { readSessionEntry, writeSession } from './sessionStore';
 import type { Viewport } from './viewport';
 
 type Triple = [number, number, number];
@@ -141,11 +141,12 @@ export class LabOrbitControls extends OrbitControls {
     this.started = true;
     if (!this.home) this.home = this.pose();
     this.zoomDriver?.rehome(this.homeDistance());
-    const kept = this.keep.key ? readSession(this.storeKey()) : undefined;
+    const entry = this.keep.key ? readSessionEntry(this.storeKey()) : { found: false as const };
     if (this.keep.fresh) return this.forget();
-    if (kept === undefined) return;
+    if (!entry.found) return;
+    const kept = entry.value;
     // Storage is the user's to edit and may be anything: a view that cannot be drawn is dropped, in words.
-    const why = undrawableView(kept);
+    const why = entry.readable ? undrawableView(kept) : 'it is not JSON';
     if (why !== null) {
       this.forget();
       this.keep.dropped?.(`The view kept for this page in this tab could not be drawn (${why}): dropped; showing the page's own view.`);

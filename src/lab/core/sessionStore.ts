@@ -4,6 +4,22 @@
 const PREFIX = 'shading-lab.';
 const fallback = new Map<string, string>();
 
+/** What the tab keeps under `key`: nothing, or text that is JSON (its value) or not (readable: false). */
+export function readSessionEntry(key: string): { found: false } | { found: true; readable: boolean; value: unknown } {
+  let text: string | null | undefined;
+  try {
+    text = sessionStorage.getItem(PREFIX + key);
+  } catch {
+    text = fallback.get(key);
+  }
+  if (text == null) return { found: false };
+  try {
+    return { found: true, readable: true, value: JSON.parse(text) };
+  } catch {
+    return { found: true, readable: false, value: undefined };
+  }
+}
+
 export function readSession(key: string): unknown {
   let text: string | null | undefined;
   try {

@@ -86,7 +86,7 @@ function wall(gl: WebGL2RenderingContext, draw: () => void): number {
 export async function measureCosts(
   renderer: WebGLRenderer,
   cases: CostCase[],
-  { size = 256, rounds = 9, draws = 4, wallClock = false, signal }: { size?: number; rounds?: number; draws?: number; wallClock?: boolean; signal?: AbortSignal } = {},
+  { size = 256, rounds = 15, draws = 4, wallClock = false, signal }: { size?: number; rounds?: number; draws?: number; wallClock?: boolean; signal?: AbortSignal } = {},
 ): Promise<CostTable> {
   const gl = renderer.getContext() as WebGL2RenderingContext;
   const ext = wallClock ? null : (gl.getExtension('EXT_disjoint_timer_query_webgl2') as TimerExt | null);
@@ -119,8 +119,9 @@ export async function measureCosts(
       check();
     }
     for (let round = -1; round < rounds; round++) {
-      const row: (number | null)[] = [];
-      for (let i = 0; i < cases.length; i++) {
+      const row: (number | null)[] = cases.map(() => null);
+      // ABCDE then EDCBA: a drift within a round hits every case alike over two rounds.
+      for (const i of cases.map((_, k) => (round % 2 ? cases.length - 1 - k : k))) {
         quad.material = materials[i];
         const draw = () => {
           for (let d = 0; d < draws; d++) renderer.render(scene, camera);
@@ -133,7 +134,7 @@ export async function measureCosts(
         // The query's result is awaited with the target unbound: the GPU's clock counted only the draws.
         const ms = ext ? await into(() => timed(gl, ext, draw, signal)) : into(() => wall(gl, draw));
         check();
-        row.push(ms === null ? null : ms / draws);
+        row[i] = ms === null ? null : ms / draws;
         await nextFrame();
       }
       if (round >= 0) perRound.push(row);
