@@ -9,6 +9,7 @@ import { AddedLights } from './addedLights';
 import { stateApplier } from './applyState';
 import { createSceneCamera } from './camera';
 import { drawFrame, type ViewMode } from './frame';
+import { createManyLights } from './manyLights';
 import { MaterialSwitch } from './materials';
 import { addModels } from './modelsInScene';
 import { createScenePanel } from './panel';
@@ -38,7 +39,9 @@ function mount(ctx: PageContext): () => void {
   const materials = new MaterialSwitch();
   materials.add(ground);
   problems.set('materials', materials.problems);
-  const apply = stateApplier({ state, scene, fog: scene.fog as Fog, added, materials, split });
+  const applyScene = stateApplier({ state, scene, fog: scene.fog as Fog, added, materials, split });
+  const many = createManyLights({ host: ctx.viewport, scene, materials, state, split });
+  const apply = () => (applyScene(), many.apply());
   const panel = createScenePanel(ctx.panel, state, () => (apply(), panel.refresh()));
   apply();
 
@@ -48,12 +51,13 @@ function mount(ctx: PageContext): () => void {
 
   let frames = 0;
   const parts = { renderer: view.renderer, scene, camera, split, materials, problems };
-  const stop = view.loop(() => {
+  const stop = view.loop((t) => {
     // A throw would end the animation loop: reported instead, and the next frame tries again.
     try {
       orbit.update();
+      many.frame(t);
       if (state.values.turntable) models?.forEach((m, i) => (m.rotation.y += i % 2 ? -0.004 : 0.004));
-      overlay.show(drawFrame(parts, state.values.view as ViewMode), countLights(scene), ++frames);
+      overlay.show(drawFrame(parts, many.mode(state.values.view as ViewMode)), countLights(scene), ++frames);
       if (models) rendered.raise();
     } catch (e) {
       problems.add('render', `A frame failed: ${(e as Error).message}`);
@@ -69,6 +73,7 @@ function mount(ctx: PageContext): () => void {
     orbit.dispose();
     split.dispose();
     overlay.dispose();
+    many.dispose();
     for (const k of ['point', 'spot', 'dir'] as const) added.set(k, 0);
     materials.dispose();
     ground.geometry.dispose();

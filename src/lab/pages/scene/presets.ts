@@ -1,6 +1,8 @@
 import type { Preset } from '../../core/page';
 
 const FULL = [0, 0, 1, 1] as const;
+// The moving lights stand still at their paths' start: the same picture on every mount, to compare.
+const STILL = { 'lights.move': 'false' };
 
 /** Starting points of the Scene page, as URL states, each with the claim its test checks on the page's pixels. */
 export const presets: Preset[] = [
@@ -39,5 +41,28 @@ export const presets: Preset[] = [
     description: 'Shadow maps and fog off: the lights alone.',
     state: { shadows: 'false', fog: 'false' },
     claim: { kind: 'regionsDiffer', a: FULL, b: { rect: FULL, demo: 'drop-in' }, rmse: 5 },
+  },
+  {
+    id: 'many-lights',
+    title: 'Hundreds of moving lights',
+    description:
+      "300 coloured point lights of short range moving over the models, ours alone (three's MeshPhongMaterial would shade all 300 at every pixel). Turn on the light-count view: each pixel is painted by how many lights it evaluated — only those reaching its cluster.",
+    state: { 'lights.count': '300', view: 'PhongModelMaterial' },
+    claim: {
+      kind: 'all',
+      of: [
+        // the lights are there: the picture without them is another one
+        { kind: 'regionsDiffer', a: { rect: FULL, with: STILL }, b: { rect: FULL, with: { ...STILL, 'lights.count': '0' } }, rmse: 6 },
+        // the light-count view paints something else than the shaded picture
+        { kind: 'regionsDiffer', a: { rect: FULL, with: { ...STILL, debugView: 'lightCount' } }, b: { rect: FULL, with: STILL }, rmse: 20 },
+      ],
+    },
+  },
+  {
+    id: 'many-lights-three',
+    title: 'Many moving lights: three.js | ours',
+    description: '128 moving coloured point lights of short range, three’s MeshPhongMaterial (left) against ours (right): the same picture, three paying for every light at every pixel, ours only for those that reach it.',
+    state: { 'lights.count': '128' },
+    claim: { kind: 'regionsMatch', a: { rect: FULL, with: { ...STILL, view: 'three.js' } }, b: { rect: FULL, with: { ...STILL, view: 'PhongModelMaterial' } }, rmse: 1 },
   },
 ];

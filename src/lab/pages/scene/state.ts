@@ -1,4 +1,9 @@
-import type { Schema } from '../../../index';
+import { PHONG_MODEL_SCHEMA, type Schema } from '../../../index';
+
+/** Most moving lights the "many lights" controls add. */
+export const MAX_MOVING = 1024;
+/** Up to this many moving lights three's MeshPhongMaterial is drawn beside ours (above, SwiftShader takes seconds a frame). */
+export const THREE_MOVING_LIMIT = 256;
 
 /** Most lights of each kind the buttons add (a PhongModelMaterial takes MAX_LIGHTS in all). */
 export const MAX_ADDED = 4;
@@ -30,6 +35,19 @@ export const SCENE_PAGE_SCHEMA = {
   'add.point': added('point', 'Point lights added by “Add point light”.'),
   'add.spot': added('spot', 'Spot lights with shadows added by “Add spot light”.'),
   'add.dir': added('dir', 'Directional lights with shadows added by “Add directional light”.'),
+  'lights.count': {
+    type: 'number',
+    integer: true,
+    default: 0,
+    min: 0,
+    max: MAX_MOVING,
+    group: 'Many lights',
+    label: 'moving lights',
+    doc: `Coloured point lights of short range (distance 1.8) moving over the models. three's MeshPhongMaterial is drawn beside ours up to ${THREE_MOVING_LIMIT} of them; ours culls them by clusters.`,
+  },
+  'lights.move': { type: 'boolean', default: true, group: 'Many lights', label: 'move them', doc: 'The moving lights follow their paths; off, they stand where their paths start.' },
+  // PhongModelMaterial's own option, set on every material of ours (the page declares no second one).
+  debugView: { ...PHONG_MODEL_SCHEMA.debugView, group: 'Many lights', label: 'light-count view' },
 } as const satisfies Schema;
 
 export type AddedKind = 'point' | 'spot' | 'dir';
