@@ -10,6 +10,7 @@ import { createCameraPlacer, layoutOf, SECOND_VIEWPOINT } from './camera';
 import { applyColorManagement, colorsAsWritten } from './colors';
 import { drawComparison } from './comparison';
 import { explain, sideLabels } from './explanation';
+import { addLightCostSection } from './lightCost';
 import { createOverlay } from './overlay';
 import { presets } from './presets';
 import { BACKGROUND, createStage } from './stage';
@@ -61,6 +62,7 @@ function mount(given: PageContext): () => void {
   apply();
 
   const gui = createPanel(ctx.panel, 'Lighting');
+  const removeLightCost = addLightCostSection(ctx.panel);
   addSchemaControls(gui, PHONG_MODEL_SCHEMA, mat.values, mat.control(apply), { skip: MATERIAL_CONTROLS_SKIPPED });
   const pageControls = addSchemaControls(gui, LIGHTING_PAGE_SCHEMA, page.values, page.control(apply));
   for (const group of CLOSED_GROUPS) pageControls.folders.get(group)?.close();
@@ -78,6 +80,7 @@ function mount(given: PageContext): () => void {
     rendered.clear();
     stop();
     gui.destroy();
+    removeLightCost();
     orbit.dispose();
     split.dispose();
     overlay.dispose();

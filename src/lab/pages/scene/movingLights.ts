@@ -1,8 +1,8 @@
 import { Color, Group, InstancedMesh, Matrix4, MeshBasicMaterial, PointLight, SphereGeometry } from 'three';
 
 /** How far each moving light reaches (PointLight.distance): short, so a pixel sees only a few of them. */
-export const MOVING_RANGE = 1.8;
-const INTENSITY = 2.2;
+export const MOVING_RANGE = 1.1;
+const INTENSITY = 0.9;
 const GOLDEN = 0.6180339887;
 const frac = (x: number) => x - Math.floor(x);
 
@@ -13,7 +13,7 @@ function pathOf(i: number) {
     // sqrt: even over the disc's area, not crowded at its centre
     r: 0.5 + 5 * Math.sqrt(frac(i * 0.7548776662 + 0.13)),
     w: (0.12 + 0.3 * frac(i * 0.5698402910)) * (i % 2 ? 1 : -1),
-    y: 0.2 + 1.5 * frac(i * 0.8191725134 + 0.41),
+    y: 0.15 + 1.0 * frac(i * 0.8191725134 + 0.41),
   };
 }
 

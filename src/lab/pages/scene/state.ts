@@ -43,7 +43,7 @@ export const SCENE_PAGE_SCHEMA = {
     max: MAX_MOVING,
     group: 'Many lights',
     label: 'moving lights',
-    doc: `Coloured point lights of short range (distance 1.8) moving over the models. three's MeshPhongMaterial is drawn beside ours up to ${THREE_MOVING_LIMIT} of them; ours culls them by clusters.`,
+    doc: `Coloured point lights of short range (distance 1.1) moving over the models. three's MeshPhongMaterial is drawn beside ours up to ${THREE_MOVING_LIMIT} of them; ours culls them by clusters.`,
   },
   'lights.move': { type: 'boolean', default: true, group: 'Many lights', label: 'move them', doc: 'The moving lights follow their paths; off, they stand where their paths start.' },
   // PhongModelMaterial's own option, set on every material of ours (the page declares no second one).
