@@ -10,7 +10,8 @@ export function createFrameTime(host: HTMLElement) {
   const line = document.createElement('div');
   line.className = 'scene-frame-time';
   const value = document.createElement('b');
-  line.append('frame time ', value, ` (median of the last ${FRAME_WINDOW} frames)`);
+  const over = document.createElement('span');
+  line.append('frame time ', value, over);
   host.append(line);
   const intervals: number[] = [];
   let last: number | null = null;
@@ -25,6 +26,7 @@ export function createFrameTime(host: HTMLElement) {
       const sorted = [...intervals].sort((a, b) => a - b);
       const median = sorted[sorted.length >> 1];
       value.textContent = `${median.toFixed(1)} ms`;
+      over.textContent = ` (median of the last ${intervals.length} frames)`;
       line.dataset.ms = median.toFixed(2);
     },
     /** Forgets the frames so far (the scene changed: old intervals would mix two costs). */
@@ -32,6 +34,7 @@ export function createFrameTime(host: HTMLElement) {
       intervals.length = 0;
       last = null;
       value.textContent = '…';
+      over.textContent = '';
       delete line.dataset.ms;
     },
   };
