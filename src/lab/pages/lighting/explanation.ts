@@ -1,4 +1,4 @@
-import type { ParamValue, PhongModelMaterial } from '../../../index';
+import { CLUSTER_THRESHOLD, INLINE_LIGHTS, type ParamValue, type PhongModelMaterial } from '../../../index';
 
 type Values = Record<string, ParamValue>;
 
@@ -43,5 +43,5 @@ export function sideLabels(p: Values, ours: PhongModelMaterial, alt: PhongModelM
 export const LIGHT_COST_TEXT: readonly string[] = [
   "three's MeshPhongMaterial writes the scene's lights into its program and runs the lighting sum once per light at every pixel, near or far: a light that cannot reach a pixel still costs it a loop turn. So a frame's cost climbs in step with the number of lights, and a new number of lights means a new program.",
   "Ours first sorts the lights of finite range (distance > 0) on the CPU into clusters — screen tiles cut into depth slices — each keeping the list of lights whose sphere touches it. A pixel loops over its own cluster's list only, so it pays for the lights that reach it, not for the lights in the scene. Lights without a range and directional lights reach everywhere and stay in one global list.",
-  "Which program runs matters too. The general program reads every light from a texture and draws any light set with no new compile. In the background, a program specialised to what the scene holds (its light kinds, its shadows, up to 16 lights read directly, clusters when there are many) is compiled; when it is ready it takes over, showing the same picture for less. With few lights, clustering costs more than it saves, so it only starts at 32 lights of finite range.",
+  `Which program runs matters too. The general program reads every light from a texture and draws any light set with no new compile. In the background, a program specialised to what the scene holds (its light kinds, its shadows, up to ${INLINE_LIGHTS} lights read directly, clusters when there are many) is compiled; when it is ready it takes over, showing the same picture for less. With few lights, clustering costs more than it saves, so it only starts at ${CLUSTER_THRESHOLD} lights of finite range.`,
 ];
