@@ -6,7 +6,7 @@ import type { BenchContext } from './lib/context';
 import { writeBenchResults } from './lib/provenance';
 import { formatRatio, roundRatio } from './lib/rounds';
 import { markdownTable, median } from './lib/stats';
-import { LIGHTING_VARIANTS } from './page/scenes/lighting';
+import { LIGHTING_VARIANTS } from './lib/lightingVariants';
 
 type Variant = keyof typeof LIGHTING_VARIANTS;
 const MATERIALS = Object.keys(LIGHTING_VARIANTS) as Variant[];

@@ -1,16 +1,7 @@
 import { Color, Mesh, MeshPhongMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, type Material } from 'three';
 import { PhongModelMaterial } from '../../../src/materials/PhongModelMaterial';
 import { renderer } from '../../../tools/page/gl';
-
-/** The variants the lighting bench draws: ours by options, and three's. */
-export const LIGHTING_VARIANTS = {
-  fragment: {},
-  "fragment, brdf 'three'": { brdf: 'three' },
-  'fragment, general program': { lightLoop: 'uniform' },
-  'fragment, unrolled': { lightLoop: 'unrolled' },
-  vertex: { shading: 'vertex' },
-  MeshPhongMaterial: null,
-} as const;
+import { LIGHTING_VARIANTS } from '../../lib/lightingVariants';
 
 export interface LightingBenchArgs {
   material: keyof typeof LIGHTING_VARIANTS;
