@@ -48,7 +48,7 @@ const libraryNames = new Map(files.map((f) => [definedName(f), f.base]));
 // What library files may read without including it: the materials declare these (the lights'
 // uniforms, litShaders.ts) or generate them (slShadowOf from the shadow budget, shadowShaders.ts;
 // slPhongUnrolledLights with the light count written in, litShaders.ts).
-const MATERIAL_PROVIDED = new Set(['slAmbientLight', 'slHemisphereGradient', 'slProbeQuadratic', 'slLightData', 'slLightCount', 'slShadowOf', 'slPhongUnrolledLights']);
+const MATERIAL_PROVIDED = new Set(['slAmbientLight', 'slHemisphereGradient', 'slProbeQuadratic', 'slLightData', 'slLightCount', 'slShadowOf', 'slPhongUnrolledLights', 'slPhongInlineLights', 'slPhongClusteredLights', 'slLightsEvaluated']);
 
 describe('every file under src/glsl', () => {
   it('is there, with unique file names (the chunk namespace is flat)', () => {

@@ -4,7 +4,9 @@ import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { OptionError } from '../../src/params/schema';
 
 // What the renderer calls before each draw, with the least of a renderer.
-const fakeRenderer = (frame = 1) => ({ info: { render: { frame } }, shadowMap: { enabled: false, type: 1 } }) as never;
+// (One renderer for every draw: light packs are pooled per renderer.)
+const stub = { info: { render: { frame: 1 } }, shadowMap: { enabled: false, type: 1 }, capabilities: { maxTextureSize: 4096 }, extensions: { has: () => false }, properties: { get: () => ({}) }, getRenderTarget: () => null };
+const fakeRenderer = (frame = 1) => Object.assign(stub, { info: { render: { frame } } }) as never;
 const draw = (m: PhongModelMaterial, scene = new Scene(), camera = new PerspectiveCamera(), frame = 1) => m.onBeforeRender(fakeRenderer(frame), scene, camera);
 
 describe('PhongModelMaterial options', () => {

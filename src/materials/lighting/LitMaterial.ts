@@ -6,7 +6,7 @@ import { registerShadingLabChunks } from '../glslChunks';
 import type { LoopOptions } from './lightFeatures';
 import { LightPrograms } from './lightPrograms';
 import { MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
-import { lightPackFor } from './packPool';
+import { lightPackFor, releaseLightPacks } from './packPool';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
 
@@ -124,6 +124,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
 
   override dispose(): void {
     this.disposed = true;
+    releaseLightPacks(this);
     super.dispose();
   }
 

@@ -85,7 +85,7 @@ export class LightPrograms {
     if (program && props.currentProgram) {
       props.currentProgram = program;
       props.uniformsList = null; // three reads the program's uniforms again
-    } else this.material.needsUpdate = true; // not compiled yet: three compiles it (the first frame)
+    } else if (props.currentProgram) this.material.needsUpdate = true; // not compiled yet: three compiles it (a first draw compiles anyway)
   }
 
   /** Puts a known variant's defines on the material (the last one's off), nothing else; returns the key that was on. */

@@ -50,6 +50,16 @@ class PackPool {
     return lease;
   }
 
+  /** Disposes the packs lent to `owner` (a material with lights of its own, being disposed). */
+  release(owner: object): void {
+    for (let i = this.leases.length - 1; i >= 0; i--) {
+      if (this.leases[i].owner !== owner) continue;
+      this.leases[i].pack.dispose();
+      this.leases.splice(i, 1);
+    }
+    this.byOwner.delete(owner);
+  }
+
   /** How many packs the renderer holds (for tests of what is given back). */
   get size(): number {
     return this.leases.length;
@@ -62,11 +72,19 @@ class PackPool {
 }
 
 const pools = new WeakMap<WebGLRenderer, PackPool>();
+/** The pools that lent a pack to an owner, so that its dispose() can give them back. */
+const lenders = new WeakMap<object, Set<PackPool>>();
 const poolOf = (renderer: WebGLRenderer): PackPool => {
   let pool = pools.get(renderer);
   if (!pool) pools.set(renderer, (pool = new PackPool()));
   return pool;
 };
+
+/** Frees the light packs a material's own fixed lights were packed in (its dispose()). */
+export function releaseLightPacks(owner: object): void {
+  lenders.get(owner)?.forEach((pool) => pool.release(owner));
+  lenders.delete(owner);
+}
 
 /** How many light packs `renderer` holds (each a light texture, cluster textures and a uniform buffer). */
 export const lightPackCount = (renderer: WebGLRenderer): number => pools.get(renderer)?.size ?? 0;
@@ -87,7 +105,13 @@ function sceneLights(scene: Object3D, camera: Camera, frame: number): Light[] {
  */
 export function lightPackFor(scene: Object3D, camera: Camera, renderer: WebGLRenderer, space: 'view' | 'world', fixed: readonly FixedLight[], owner: object): LightPack {
   const frame = renderer.info.render.frame;
-  const { pack, fresh } = poolOf(renderer).acquire(fixed.length > 0 ? owner : scene, camera, space, frame);
+  const pool = poolOf(renderer);
+  if (fixed.length > 0) {
+    let mine = lenders.get(owner);
+    if (!mine) lenders.set(owner, (mine = new Set()));
+    mine.add(pool);
+  }
+  const { pack, fresh } = pool.acquire(fixed.length > 0 ? owner : scene, camera, space, frame);
   if (fresh) pack.update(sceneLights(scene, camera, frame), renderer, camera, space, fixed);
   return pack;
 }
