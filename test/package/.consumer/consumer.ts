@@ -8,7 +8,7 @@ import {
   bakePattern,
   checkerboardTexture,
   convertToPhongModel,
-  MAX_LIGHTS,
+  INLINE_LIGHTS,
   OptionError,
   PATTERN_COVERAGE_GLSL,
   PatternGroundTruthMaterial,
@@ -55,7 +55,7 @@ const map: THREE.Texture | null = textured.map;
 const converted: number = convertToPhongModel(new THREE.Scene(), { dispose: true });
 const one: PhongModelMaterial = toPhongModel(new THREE.MeshStandardMaterial(), { brdf: 'classic' });
 const baked: THREE.DataTexture = bakePattern(stripes, 256);
-const limits: number = MAX_LIGHTS + SHADOW_BUDGET.directionalAndSpot + SHADOW_BUDGET.point;
+const limits: number = INLINE_LIGHTS + SHADOW_BUDGET.directionalAndSpot + SHADOW_BUDGET.point;
 const glsl: string = PATTERN_COVERAGE_GLSL;
 const shininessDoc: string = PHONG_MODEL_SCHEMA.shininess.doc;
 try {

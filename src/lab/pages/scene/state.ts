@@ -5,7 +5,7 @@ export const MAX_MOVING = 1024;
 /** Up to this many moving lights three's MeshPhongMaterial is drawn beside ours (above, SwiftShader takes seconds a frame). */
 export const THREE_MOVING_LIMIT = 256;
 
-/** Most lights of each kind the buttons add (a PhongModelMaterial takes MAX_LIGHTS in all). */
+/** Most lights of each kind the buttons add. */
 export const MAX_ADDED = 4;
 
 const added = (kind: string, doc: string) =>
