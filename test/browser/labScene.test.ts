@@ -92,18 +92,20 @@ describe('the Scene page', () => {
     await renderedPicture(lab.page, 'scene', new URLSearchParams());
   });
 
-  it('adding and removing lights leaves our program count unchanged', async () => {
+  it('adding and removing lights compiles nothing for ours in the frame (a program for a new light set compiles in the background, half a second later)', async () => {
     const before = await frames(lab.page, 1);
     expect(before.ours).toBeGreaterThan(0);
     for (const kind of ['spot light', 'point light', 'directional']) {
+      const start = await frames(lab.page, 1);
       await lab.page.getByRole('button', { name: `Add ${kind}` }).click();
       const added = await frames(lab.page, 1);
       expect(added.lights, kind).toBe(before.lights + 1);
-      expect(added.ours, `ours after adding a ${kind}`).toBe(before.ours);
+      // the first frame after the change draws with a program already compiled (the general one)
+      expect(added.ours, `ours right after adding a ${kind}`).toBe(start.ours);
       await lab.page.getByRole('button', { name: `Remove ${kind}` }).click();
       const removed = await frames(lab.page, 1);
       expect(removed.lights, kind).toBe(before.lights);
-      expect(removed.ours, `ours after removing a ${kind}`).toBe(before.ours);
+      expect(removed.ours, `ours after removing a ${kind}: at most the background one for the short-lived set`).toBeLessThanOrEqual(added.ours + 1);
     }
     // three's side compiled new programs for the new light setups: the contrast the page shows.
     expect((await counts(lab.page)).three).toBeGreaterThan(before.three);

@@ -58,7 +58,7 @@ export function createScenePanel(host: HTMLElement, state: PageState, apply: () 
   const lights = gui.addFolder('Lights');
   const help = Object.assign(document.createElement('p'), {
     className: 'scene-help',
-    textContent: `Always on: ambient, hemisphere, a point light, a directional and a spot light with shadows. Add more: three compiles programs for each new light setup, ours none. Shadows: the first ${SHADOW_BUDGET.directionalAndSpot} directional and spot lights (our materials' budget).`,
+    textContent: `Always on: ambient, hemisphere, a point light, a directional and a spot light with shadows. Add more: three compiles programs for each new light setup in the frame that first draws it; ours draws that frame with a program it has, and compiles one made for the new lights in the background. Shadows: the first ${SHADOW_BUDGET.directionalAndSpot} directional and spot lights (our materials' budget).`,
   });
   lights.$children.append(help);
   const refresh = lightRows(lights, state, apply);
