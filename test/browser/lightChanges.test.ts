@@ -32,7 +32,9 @@ describe('the first frame after a light change', () => {
       expect(s.compiled, s.name).toBe(0);
       expect(stats.coverage).toBeGreaterThan(0.3);
       expect(stats.max, `${s.name}: ${formatStats(stats)}`).toBeLessThanOrEqual(1);
-      expect(s.firstMs, s.name).toBeLessThanOrEqual(1.5 * s.nextMs + 2); // 2 ms: the timer's grain on a loaded machine
+      // + 50 ms for a busy machine's scheduling (two test files share two cores); a compile the
+      // frame waited for costs 130–210 ms here on SwiftShader (measured: the first draw of a new program)
+      expect(s.firstMs, s.name).toBeLessThanOrEqual(1.5 * s.nextMs + 50);
     }
   });
 });

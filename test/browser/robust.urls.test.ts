@@ -15,6 +15,7 @@ import { SCENE_PAGE_SCHEMA } from '../../src/lab/pages/scene/state';
 import { TEXTURES_PAGE_SCHEMA } from '../../src/lab/pages/textures/state';
 import { answers, go, injected, markup, openTab, PAGE_IDS, renders, rng, statusLines, type LabTab } from './robustLab';
 
+import { TEACHER_SCHEMA } from '../../src/lab/pages/teacher';
 const SEED = 18;
 const SCHEMAS: Record<(typeof PAGE_IDS)[number], Schema> = {
   lighting: LIGHTING_PAGE_SCHEMA,
@@ -25,6 +26,7 @@ const SCHEMAS: Record<(typeof PAGE_IDS)[number], Schema> = {
   branches: BRANCHES_PAGE_SCHEMA,
   exercises: EXERCISES_SCHEMA,
   editor: EDITOR_SCHEMA,
+  teacher: TEACHER_SCHEMA,
 };
 const PROTOTYPE_KEYS = ['__proto__', 'constructor', 'toString', 'valueOf', 'hasOwnProperty'];
 

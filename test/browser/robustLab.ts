@@ -5,7 +5,7 @@ import { inject } from 'vitest';
 // tab that records what the page threw and printed, and the checks every hostile case makes.
 
 /** Every page of the lab, by its route id (src/lab/pages/<id>). */
-export const PAGE_IDS = ['lighting', 'textures', 'procedural', 'scene', 'materials', 'branches', 'exercises', 'editor'] as const;
+export const PAGE_IDS = ['lighting', 'textures', 'procedural', 'scene', 'materials', 'branches', 'exercises', 'editor', 'teacher'] as const;
 /** The pages that draw in the lab's viewport (core/viewport.ts): the Exercises page grades off-screen. */
 export const VIEW_PAGES = ['lighting', 'textures', 'procedural', 'scene', 'materials', 'branches', 'editor'] as const;
 

@@ -42,7 +42,7 @@ export async function lightingFrameTimes(a: LightingBenchArgs): Promise<{ times:
   const ours = material as PhongModelMaterial;
   const specialises = options !== null && !('lightLoop' in options);
   frame();
-  for (let waited = 0; specialises && ours.lightProgram === 'general' && waited < 60_000; waited += 20) {
+  for (let waited = 0; specialises && ours.lightProgram.startsWith('general') && waited < 60_000; waited += 20) {
     await sleep(20);
     frame();
   }

@@ -47,7 +47,7 @@ export async function lightsFrameTimes(a: LightsBenchArgs): Promise<{ times: num
   };
   frame();
   const ours = material as PhongModelMaterial;
-  for (let waited = 0; a.material !== 'MeshPhongMaterial' && ours.lightProgram === 'general' && waited < 120_000; waited += 20) {
+  for (let waited = 0; a.material !== 'MeshPhongMaterial' && ours.lightProgram.startsWith('general') && waited < 120_000; waited += 20) {
     await sleep(20);
     frame();
   }

@@ -156,7 +156,7 @@ export async function sceneBenchSettle(a: { variant: SceneVariant }): Promise<st
     s.renderer.render(s.scene, s.camera);
     sync(s);
     await new Promise((resolve) => setTimeout(resolve, 20));
-  } while (ours.some((m) => m.lightProgram === 'general') && performance.now() - start < 60_000);
+  } while (ours.some((m) => m.lightProgram.startsWith('general')) && performance.now() - start < 60_000);
   return [...new Set(ours.map((m) => m.lightProgram))];
 }
 

@@ -72,7 +72,7 @@ export async function lightChangeFrames(args: { size?: number }): Promise<Step[]
   };
   const settle = async () => {
     timed();
-    for (let i = 0; i < 3000 && material.lightProgram === 'general'; i++) {
+    for (let i = 0; i < 3000 && material.lightProgram.startsWith('general'); i++) {
       await sleep(20);
       timed();
     }

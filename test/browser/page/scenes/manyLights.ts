@@ -134,7 +134,7 @@ async function drawOurs(r: WebGLRenderer, a: ManyLightsArgs, target: WebGLRender
       if (a.move) for (const l of lights) l.position.x += a.move;
       compiledInRender += frame();
       frames++;
-    } while (material.lightProgram === 'general' && performance.now() - start < 30_000 && (a.options?.lightLoop ?? 'auto') === 'auto');
+    } while (material.lightProgram.startsWith('general') && performance.now() - start < 30_000 && (a.options?.lightLoop ?? 'auto') === 'auto');
     compiledInRender += frame();
     return { pixels: encode(r, target, a.size ?? 128), warnings, compiledInRender, drawnWith: material.lightProgram, frames, frameTimes, lights: lights.map((l) => l.position.clone()) };
   } finally {
