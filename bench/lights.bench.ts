@@ -32,10 +32,13 @@ export default async function lights(ctx: BenchContext): Promise<void> {
   const measure = async (material: Material, lights: number, range: number) => {
     const r = await page.call<{ times: number[]; program: string }>('lightsFrameTimes', { material, lights, range, frames: FRAMES, size: SIZE });
     const key = `${material}/${lights}/${range}`;
+    // a configuration in both tables is measured in both, so each round adds one sample list only once
+    if ((times.get(key)?.length ?? 0) > round) return;
     times.set(key, [...(times.get(key) ?? []), r.times]);
     programs.set(key, r.program);
   };
-  for (let round = 0; round < ROUNDS; round++) {
+  let round = 0;
+  for (; round < ROUNDS; round++) {
     for (const [n, range] of SCALING) {
       await measure('clustered', n, range);
       await measure('off', n, range);
