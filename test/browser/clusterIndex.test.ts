@@ -6,6 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
 import { clusterIndex, sliceScaleBias } from '../../src/reference/lighting/clusterIndex';
 import type { Vec3 } from '../../src/reference/vec3';
+import { mulberry32 } from '../shared/random';
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -13,16 +14,6 @@ beforeAll(async () => {
 });
 afterAll(async () => h?.close());
 
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
-  };
-}
 
 const SIZE = 64;
 const GRID = [16, 9, 24] as const;

@@ -1,5 +1,6 @@
 import { chromium, type Page } from 'playwright-core';
 import { inject } from 'vitest';
+import { mulberry32 } from '../shared/random';
 
 // What the reliability tests (robust*.test.ts) share: the lab's pages, a seeded generator, a
 // tab that records what the page threw and printed, and the checks every hostile case makes.
@@ -9,17 +10,8 @@ export const PAGE_IDS = ['lighting', 'textures', 'procedural', 'scene', 'materia
 /** The pages that draw in the lab's viewport (core/viewport.ts): the Exercises page grades off-screen. */
 export const VIEW_PAGES = ['lighting', 'textures', 'procedural', 'scene', 'materials', 'branches', 'editor'] as const;
 
-/** mulberry32: a small seeded generator, so that a failing case can be replayed from its seed. */
-export function rng(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** The seeded generator of the hostile cases (mulberry32), so that a failing case can be replayed from its seed. */
+export const rng = mulberry32;
 
 export interface LabTab {
   page: Page;

@@ -12,17 +12,8 @@ import { describe, expect, it } from 'vitest';
 import { binLights, type ClusterGrid, type ClusterLists, type ClusterView } from '../../src/materials/lighting/clusterBins';
 import { clusterIndex, sliceScaleBias } from '../../src/reference/lighting/clusterIndex';
 import type { Vec3 } from '../../src/reference/vec3';
+import { mulberry32 } from '../shared/random';
 
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 2 ** 32;
-  };
-}
 
 type Camera = PerspectiveCamera | OrthographicCamera;
 const viewOf = (c: Camera): ClusterView => ({ projection: c.projectionMatrix.elements, near: c.near, far: c.far, orthographic: c instanceof OrthographicCamera });

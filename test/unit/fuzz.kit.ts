@@ -6,18 +6,10 @@ import { Color, MaterialLoader, Texture, Vector3 } from 'three';
 import { expect } from 'vitest';
 import { OptionError, type ParamSpec, type Schema } from '../../src/params/schema';
 import type { Kind } from '../../src/params/threeParameters';
+import { mulberry32 } from '../shared/random';
 
-/** mulberry32: a 32-bit state, a full period, and the same sequence for the same seed everywhere. */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+export { mulberry32 };
+
 
 export class Rng {
   readonly next: () => number;

@@ -20,6 +20,7 @@ import {
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { lightPackCount } from '../../../../src/materials/lighting/packPool';
 import { renderer, toBase64, type EncodedPixels } from '../../../../tools/page/gl';
+import { mulberry32 } from '../../../shared/random';
 
 /** A scene of many small lights over a floor, drawn by our material and by three's. */
 export interface ManyLightsArgs {
@@ -38,16 +39,8 @@ export interface ManyLightsArgs {
   seed?: number;
 }
 
-// mulberry32: a small seeded generator, so that a failure can be replayed
-const random = (seed: number) => () => {
-  seed = (seed + 0x6d2b79f5) | 0;
-  let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-  t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-  return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-};
-
 function makeLights(a: ManyLightsArgs): Light[] {
-  const rnd = random(a.seed ?? 7);
+  const rnd = mulberry32(a.seed ?? 7);
   const range = a.range ?? 2;
   const lights: Light[] = [];
   for (let i = 0; i < a.lights; i++) {
