@@ -13,9 +13,14 @@ export function findChromium() {
   return CANDIDATES.find((p) => existsSync(p)) ?? null;
 }
 
-// SwiftShader gives WebGL2 (and WebGPU) without a GPU; the network flags keep a closed
-// network from stalling start-up.
+// SwiftShader gives WebGL2 and WebGPU without a GPU (native WebGPU needs all three of its
+// flags, and a secure page such as http://127.0.0.1); the network flags keep a closed
+// network from stalling start-up. The WebGL renderer string is the same with or without
+// the WebGPU flags (ANGLE on SwiftShader's Vulkan either way).
 export const LAUNCH_ARGS = [
+  '--enable-unsafe-webgpu',
+  '--enable-features=Vulkan',
+  '--use-vulkan=swiftshader',
   '--no-sandbox',
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',

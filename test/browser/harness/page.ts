@@ -75,3 +75,15 @@ export async function openLab(hash: string, size = { width: 1280, height: 800 })
   await page.waitForFunction(() => !!document.body.dataset.rendered, null, { timeout: START_TIMEOUT });
   return { page, browser, errors, close: () => browser.close() };
 }
+
+/**
+ * Fails, never skips, when the page has no native WebGPU adapter (three's WebGPURenderer
+ * would fall back to WebGL2 silently, with only a warning).
+ */
+export async function assertWebGPU(page: Page): Promise<void> {
+  const adapter = await page.evaluate(async () => {
+    const gpu = (navigator as unknown as { gpu?: { requestAdapter(): Promise<unknown> } }).gpu;
+    return !!gpu && !!(await gpu.requestAdapter());
+  });
+  if (!adapter) throw new Error('Chromium gave no WebGPU adapter: the WebGPU tests need the flags in scripts/chromium.mjs and an http://127.0.0.1 page.');
+}
