@@ -9,7 +9,8 @@ import { markdownTable, median } from './lib/stats';
 import { LIGHTING_VARIANTS } from './lib/lightingVariants';
 
 type Variant = keyof typeof LIGHTING_VARIANTS;
-const MATERIALS = Object.keys(LIGHTING_VARIANTS) as Variant[];
+// BENCH_MATERIALS='a;b' narrows the run to some variants (MeshPhongMaterial is always drawn: the ratios need it)
+const MATERIALS = (Object.keys(LIGHTING_VARIANTS) as Variant[]).filter((m) => !process.env.BENCH_MATERIALS || m === 'MeshPhongMaterial' || process.env.BENCH_MATERIALS.split(';').includes(m));
 const LIGHT_COUNTS = process.env.BENCH_LIGHTS ? process.env.BENCH_LIGHTS.split(',').map(Number) : [1, 4, 16];
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 5);
 const FRAMES = 6;
@@ -35,7 +36,10 @@ export default async function lighting(ctx: BenchContext): Promise<void> {
   await page.close();
   const rows = LIGHT_COUNTS.map((n) => {
     const three = times.get(`MeshPhongMaterial/${n}`)!;
-    const cell = (m: Variant, t?: number) => `${median(times.get(`${m}/${n}`)!.flat()).toFixed(1)} ms = ${formatRatio(roundRatio(times.get(`${m}/${n}`)!, three), t)}`;
+    const cell = (m: Variant, t?: number) => {
+      const ours = times.get(`${m}/${n}`);
+      return ours ? `${median(ours.flat()).toFixed(1)} ms = ${formatRatio(roundRatio(ours, three), t)}` : 'not run';
+    };
     return [n, median(three.flat()).toFixed(1), cell('fragment', target(n)), cell("fragment, brdf 'three'", target(n)), cell('fragment, general program'), cell('fragment, unrolled'), cell('vertex')];
   });
   const table = markdownTable(['point lights', 'MeshPhongMaterial ms', `fragment (default) / three`, `brdf 'three' / three`, 'general program / three', 'unrolled / three', 'vertex / three'], rows);

@@ -6,6 +6,10 @@ import type { BenchContext } from './lib/context';
 import { writeBenchResults } from './lib/provenance';
 import { formatRatio, roundRatio } from './lib/rounds';
 import { markdownTable, median } from './lib/stats';
+import { CLUSTER_GRID } from '../src/materials/lighting/clusterData';
+import { CLUSTER_THRESHOLD } from '../src/params/lighting';
+
+const GRID_WORDS = `${CLUSTER_GRID.tilesX} × ${CLUSTER_GRID.tilesY} × ${CLUSTER_GRID.slices}`;
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
 const FRAMES = 5;
@@ -19,7 +23,7 @@ const SCALING: [number, number][] = [
   [256, R / 4],
   [1024, R / 8],
 ];
-const THRESHOLD: [number, number][] = [8, 16, 32, 64, 128].map((n) => [n, R / 2]);
+const THRESHOLD: [number, number][] = [4, 8, 16, 32, 64, 128].map((n) => [n, R / 2]);
 /** The most lights three's program holds here (SwiftShader: 4096 uniform vectors, 4 a point light). */
 const THREE_MAX = 1000;
 
@@ -80,13 +84,13 @@ ${markdownTable(['scene', 'clustered (× the 16-light scene)', 'culling off', 'M
 
 ## Where clustering starts to pay
 
-Lights of range ${R / 2}; clustered / off below 1 means clustering is cheaper. lightCulling 'auto' clusters from 32 lights of finite range (CLUSTER_THRESHOLD).
+Lights of range ${R / 2}; clustered / off below 1 means clustering is cheaper. lightCulling 'auto' clusters from ${CLUSTER_THRESHOLD} lights of finite range (CLUSTER_THRESHOLD); below 17 lights 'off' is the program with the lights written in (SL_INLINE_LIGHTS).
 
 ${markdownTable(['lights', 'clustered', 'off', 'clustered / off'], thresholdRows)}
 
 ## Binning in JavaScript
 
-binLights for 1024 lights on the ${'16 × 9 × 24'} grid, reusing its buffers: median ${median(binning).toFixed(2)} ms, p90 ${p90.toFixed(2)} ms, max ${Math.max(...binning).toFixed(2)} ms (range ${R / 8}; target ≤ 2 ms: ${median(binning) <= 2 ? 'met ✓' : 'not met ✗'}); with range ${R} (each light reaching far more clusters): median ${median(binningWide).toFixed(2)} ms.
+binLights for 1024 lights on the ${GRID_WORDS} grid, reusing its buffers: median ${median(binning).toFixed(2)} ms, p90 ${p90.toFixed(2)} ms, max ${Math.max(...binning).toFixed(2)} ms (range ${R / 8}; target ≤ 2 ms: ${median(binning) <= 2 ? 'met ✓' : 'not met ✗'}); with range ${R} (each light reaching far more clusters): median ${median(binningWide).toFixed(2)} ms.
 
 Run: \`npm run bench -- lights\` (${new Date().toISOString().slice(0, 10)}).
 `;

@@ -21,6 +21,7 @@ import supersampleOffset from '../glsl/aa/supersampleOffset.glsl?raw';
 import trapezoidCdf from '../glsl/aa/trapezoidCdf.glsl?raw';
 import blinnSpecular from '../glsl/lighting/blinnSpecular.glsl?raw';
 import clusterIndex from '../glsl/lighting/clusterIndex.glsl?raw';
+import cutoffWindow from '../glsl/lighting/cutoffWindow.glsl?raw';
 import diffuseBrdf from '../glsl/lighting/diffuseBrdf.glsl?raw';
 import distanceAttenuation from '../glsl/lighting/distanceAttenuation.glsl?raw';
 import eyeVectorView from '../glsl/lighting/eyeVectorView.glsl?raw';
@@ -31,6 +32,7 @@ import lightSums from '../glsl/lighting/lightSums.glsl?raw';
 import phongLight from '../glsl/lighting/phongLight.glsl?raw';
 import phongLightSlot from '../glsl/lighting/phongLightSlot.glsl?raw';
 import phongPackedLight from '../glsl/lighting/phongPackedLight.glsl?raw';
+import phongShapedLight from '../glsl/lighting/phongShapedLight.glsl?raw';
 import phongSceneLights from '../glsl/lighting/phongSceneLights.glsl?raw';
 import phongSpecular from '../glsl/lighting/phongSpecular.glsl?raw';
 import probeIrradiance from '../glsl/lighting/probeIrradiance.glsl?raw';
@@ -78,8 +80,9 @@ export const AA_SOURCES: Readonly<Record<string, string>> = {
 
 /** The lighting functions (src/glsl/lighting). */
 export const LIGHTING_SOURCES: Readonly<Record<string, string>> = {
-  blinnSpecular, clusterIndex, diffuseBrdf, distanceAttenuation, eyeVectorView, eyeVectorWorld, hemisphereAmbient,
-  lambert, lightSums, phongLight, phongLightSlot, phongPackedLight, phongSceneLights, phongSpecular,
+  blinnSpecular, clusterIndex, cutoffWindow, diffuseBrdf, distanceAttenuation, eyeVectorView, eyeVectorWorld,
+  hemisphereAmbient, lambert, lightSums, phongLight, phongLightSlot, phongPackedLight, phongSceneLights,
+  phongShapedLight, phongSpecular,
   probeIrradiance, specularBrdf, specularTerm, spotAttenuation,
 };
 

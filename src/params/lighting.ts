@@ -27,9 +27,11 @@ export const INLINE_LIGHTS = 16;
 
 /**
  * Lights of finite range (`distance` > 0) from which lightCulling 'auto' bins them into screen
- * tiles × depth slices: below it a pixel loops over every light (measured: npm run bench -- lights).
+ * tiles × depth slices: below it a pixel loops over every light. Measured (npm run bench --
+ * lights, SwiftShader): 8 lights of range 2 over a floor cost 0.46× clustered what they cost
+ * looped over; at 4 the cluster lookup is about what it saves.
  */
-export const CLUSTER_THRESHOLD = 32;
+export const CLUSTER_THRESHOLD = 8;
 
 /**
  * Shadow-casting lights a lit material receives shadows from without a new program: this

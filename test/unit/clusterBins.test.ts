@@ -10,6 +10,7 @@
 import { OrthographicCamera, PerspectiveCamera, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { binLights, type ClusterGrid, type ClusterLists, type ClusterView } from '../../src/materials/lighting/clusterBins';
+import { CLUSTER_GRID } from '../../src/materials/lighting/clusterData';
 import { clusterIndex, sliceScaleBias } from '../../src/reference/lighting/clusterIndex';
 import type { Vec3 } from '../../src/reference/vec3';
 import { mulberry32 } from '../shared/random';
@@ -17,7 +18,8 @@ import { mulberry32 } from '../shared/random';
 
 type Camera = PerspectiveCamera | OrthographicCamera;
 const viewOf = (c: Camera): ClusterView => ({ projection: c.projectionMatrix.elements, near: c.near, far: c.far, orthographic: c instanceof OrthographicCamera });
-const GRID: ClusterGrid = { tilesX: 16, tilesY: 9, slices: 24 };
+// the grid the materials bin on
+const GRID: ClusterGrid = CLUSTER_GRID;
 
 const CAMERAS: Record<string, () => Camera> = {
   'perspective 60° 16:9, near 0.1, far 100': () => new PerspectiveCamera(60, 16 / 9, 0.1, 100),
@@ -166,7 +168,7 @@ const SAMPLES = 2000;
 describe('binLights', () => {
   Object.entries(CAMERAS).forEach(([name, makeCamera], at) => {
     const seed = 1000 + at;
-    describe(`${name}, 16×9×24, ${LIGHTS} lights, seed ${seed}`, () => {
+    describe(`${name}, ${GRID.tilesX}×${GRID.tilesY}×${GRID.slices}, ${LIGHTS} lights, seed ${seed}`, () => {
       const camera = makeCamera();
       camera.updateProjectionMatrix();
       const { spheres, kinds } = makeLights(camera, LIGHTS, seed);

@@ -183,6 +183,7 @@ const NOT_TWINS: [string[], string][] = [
   [['output'], "three's output colour-space conversion (colorspace_fragment), after our shaders"],
   [['lighting/hemisphereIrradiance#hemisphereIrradiance'], "three's HemisphereLight: the spec the folding into slHemisphereAmbient is tested against"],
   [['lighting/phongModel#phongTerms', 'lighting/phongModel#phongColor'], "what the material does with the sums (litShaders.ts, through three's reflectedLight)"],
+  [['lighting/lightShape#lightShape'], "which shape slPhongShapedLight is compiled for: read from a packed light on the CPU when a program is chosen"],
   [['lighting/clusterIndex#sliceScaleBias'], "slClusterIndex's sliceScaleBias argument, made on the CPU once per frame from the camera's near and far"],
   [['pattern/coverage'], "the twin of the material's slPatternCoverage (patternChunk.ts, not a library file) and the tests' helpers"],
   [['aa/planeUv#planeUvJacobian', 'texture/image', 'texture/mipLevelFromGradients#maxMipLevel'], 'test helpers: exact derivatives of slPlaneUv, texel data, the length of a mip chain'],

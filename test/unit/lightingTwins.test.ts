@@ -111,6 +111,27 @@ describe('packed lights', () => {
           }
   });
 
+  it('a shaped light adds what the packed light adds, for every kind, decay class and cut-off (the twins of the two GLSL forms)', async () => {
+    const { lightShape, phongPackedLight, phongShapedLight } = await import('../../src/reference/lighting/index');
+    const { lights } = packLights({
+      ambient: [0, 0, 0],
+      hemisphere: [],
+      directional: [{ direction: [0.3, 1, 0.5], color: [1, 0.8, 0.6] }],
+      point: [0, 1, 2, 1.5].flatMap((decay) => [0, 6].map((distance) => ({ position: [1, 2, 1.5] as Vec3, color: [0.9, 1, 1.1] as Vec3, distance, decay }))),
+      spot: [0, 2, 0.7].flatMap((decay) => [0, 5].map((distance) => ({ position: [-1, 1.5, 2] as Vec3, direction: [0.4, -0.6, -0.7] as Vec3, color: [2, 2, 1] as Vec3, distance, decay, coneCos: 0.8, penumbraCos: 0.9 }))),
+    });
+    expect(new Set(lights.map(lightShape)).size, 'every shape once').toBe(lights.length);
+    const sums = { ambient: [0, 0, 0] as Vec3, diffuse: [0.1, 0.1, 0.1] as Vec3, specular: [0, 0, 0] as Vec3 };
+    for (const L of lights)
+      for (const p of [[0, 0, 0], [0.2, 0.4, -0.3], [0.5, 1.2, 0.8]] as Vec3[])
+        for (const specularModel of ['blinn', 'phong'] as const) {
+          const args = [p, normalize([0.2, 0.9, 0.3]), normalize([0.1, 0.3, 1]), 30, { specularModel, twoSided: false }] as const;
+          const shaped = phongShapedLight(sums, lightShape(L), L, ...args);
+          const packed = phongPackedLight(sums, L, ...args);
+          for (const k of ['diffuse', 'specular'] as const) for (let i = 0; i < 3; i++) expect(shaped[k][i]).toBeCloseTo(packed[k][i], 9);
+        }
+  });
+
   it('writeLightTexels writes four texels a light (the last the shadow slot), and the black light when there is none', () => {
     const out = new Float32Array(32).fill(7);
     expect(writeLightTexels([], out, 6)).toBe(0);

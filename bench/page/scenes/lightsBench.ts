@@ -16,7 +16,7 @@ export interface LightsBenchArgs {
 const sleep = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));
 
 // The same floor, seen from above at an angle, under `lights` lights on a jittered grid.
-function floorScene(lights: number, range: number, material: Material) {
+export function floorScene(lights: number, range: number, material: Material) {
   const scene = new Scene();
   scene.background = new Color(0);
   const floor = new Mesh(new PlaneGeometry(16, 16, 8, 8), material);

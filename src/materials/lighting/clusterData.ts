@@ -3,7 +3,7 @@ import { binLights, clusterSliceScaleBias, type ClusterGrid, type ClusterLists, 
 import type { SourcedLight } from './packLights';
 
 /** Screen tiles × depth slices; a cluster's list is found from the pixel's ndc and view depth (slClusterIndex). */
-export const CLUSTER_GRID: ClusterGrid = { tilesX: 16, tilesY: 9, slices: 24 };
+export const CLUSTER_GRID: ClusterGrid = { tilesX: 32, tilesY: 18, slices: 24 };
 /** Light indices a row of slClusterIndices holds. */
 const INDEX_ROW = 4096;
 

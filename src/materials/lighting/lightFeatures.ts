@@ -13,9 +13,13 @@ export interface LightFeatures {
   /** Shadow slots in use: 2D maps (directional and spot), cube maps (point). */
   shadows2D: number;
   shadowsPoint: number;
+  /** The lights' shapes (lightShape) in row order, when there are at most INLINE_LIGHTS of them (else empty). */
+  shapes: readonly number[];
+  /** The shape every light of finite range has, or -1 when they differ (or there are none). */
+  finiteShape: number;
 }
 
-export const NO_FEATURES: LightFeatures = { count: 0, global: 0, hemisphere: false, probe: false, shadows2D: 0, shadowsPoint: 0 };
+export const NO_FEATURES: LightFeatures = { count: 0, global: 0, hemisphere: false, probe: false, shadows2D: 0, shadowsPoint: 0, shapes: [], finiteShape: -1 };
 
 /** The options of a material that choose its program for a light set. */
 export interface LoopOptions {
@@ -38,8 +42,10 @@ export function generalVariant(o: LoopOptions): LightVariant {
 
 /**
  * The program made for exactly what the scene holds (lightLoop 'auto'): up to INLINE_LIGHTS
- * lights unrolled from the uniform block, or clusters from CLUSTER_THRESHOLD lights of finite
- * range (lightCulling 'auto'), else the texture loop; and only the terms and shadow slots in use.
+ * lights unrolled from the uniform block, each with its shape compiled in (kind, decay,
+ * cut-off: slPhongShapedLight), or clusters from CLUSTER_THRESHOLD lights of finite range
+ * (lightCulling 'auto'; their shape compiled in when they all have one), else the texture
+ * loop; and only the terms and shadow slots in use.
  */
 export function specialisedVariant(f: LightFeatures, o: LoopOptions): LightVariant {
   if (o.lightLoop !== 'auto') return generalVariant(o);
@@ -52,8 +58,13 @@ export function specialisedVariant(f: LightFeatures, o: LoopOptions): LightVaria
   };
   if (f.hemisphere) defines.SL_HEMISPHERE = '';
   if (f.probe) defines.SL_PROBE = '';
-  if (clustered) defines.SL_CLUSTERED = '';
-  else if (f.count <= INLINE_LIGHTS) defines.SL_INLINE_LIGHTS = String(f.count);
+  if (clustered) {
+    defines.SL_CLUSTERED = '';
+    if (f.finiteShape >= 0) defines.SL_CLUSTER_SHAPE = String(f.finiteShape);
+  } else if (f.count <= INLINE_LIGHTS) {
+    defines.SL_INLINE_LIGHTS = String(f.count);
+    f.shapes.forEach((shape, i) => (defines[`SL_SHAPE_${i}`] = String(shape)));
+  }
   const key = Object.entries(defines).map(([k, v]) => (v ? `${k}=${v}` : k)).join(' ');
   return { key, defines, clustered };
 }

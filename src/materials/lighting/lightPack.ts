@@ -17,6 +17,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import { INLINE_LIGHTS } from '../../params/lighting';
+import { lightShape } from '../../reference/lighting/lightShape';
 import { PACKED_LIGHT_FLOATS } from '../../reference/lighting/sceneLights';
 import type { Vec3 } from '../../reference/vec3';
 import { ClusterData, createClusterUniforms } from './clusterData';
@@ -172,6 +173,12 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet, renderer: W
   return packed;
 }
 
+/** The shape all the lights have, or -1 when they differ or there are none. */
+function commonShape(lights: readonly SourcedLight[]): number {
+  const first = lights.length ? lightShape(lights[0]) : -1;
+  return lights.every((L) => lightShape(L) === first) ? first : -1;
+}
+
 const isZero = (values: ArrayLike<number>) => Array.prototype.every.call(values, (v: number) => v === 0);
 
 /** The lights of one scene seen by one camera (or a material's own), packed once a frame for every material that reads them. */
@@ -200,6 +207,8 @@ export class LightPack {
       probe: u.slProbeQuadratic.value.some((v) => v.x !== 0 || v.y !== 0 || v.z !== 0),
       shadows2D,
       shadowsPoint,
+      shapes: packed.lights.length <= INLINE_LIGHTS ? packed.lights.map(lightShape) : [],
+      finiteShape: commonShape(packed.lights.slice(packed.global)),
     };
     this.clusters.invalidate(packed.lights, packed.global, camera);
   }

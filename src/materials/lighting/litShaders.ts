@@ -51,9 +51,10 @@ void slPhongUnrolledLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3 
 `;
 
 // lightLoop 'auto' with few lights: SL_INLINE_LIGHTS of them read from the block at constant
-// indices, written out (the preprocessor keeps those below the count), as three's unrolled loop is.
+// indices, written out (the preprocessor keeps those below the count), as three's unrolled loop
+// is, each with its shape SL_SHAPE_i compiled in.
 const inlineLight = (i: number) => `#if SL_INLINE_LIGHTS > ${i}
-  slPhongPackedLight(sums, slLightRows[${4 * i}], slLightRows[${4 * i + 1}], slLightRows[${4 * i + 2}], slShadowOf(int(slLightRows[${4 * i + 3}].x)), p, n, e, specularColor, shininess);
+  slPhongShapedLight(sums, SL_SHAPE_${i}, slLightRows[${4 * i}], slLightRows[${4 * i + 1}], slLightRows[${4 * i + 2}], slShadowOf(int(slLightRows[${4 * i + 3}].x)), p, n, e, specularColor, shininess);
 #endif`;
 const INLINE_LIGHT_LOOP = /* glsl */ `
 #ifdef SL_INLINE_LIGHTS
@@ -83,7 +84,13 @@ void slPhongClusteredLights(inout SlLightSums sums, vec3 p, vec3 n, vec3 e, vec3
   for (int k = 0; k < count; k++) {
     int at = first + k;
     int light = int(texelFetch(slClusterIndices, ivec2(at - (at / perRow) * perRow, at / perRow), 0).r);
+#ifdef SL_CLUSTER_SHAPE
+    // every clustered light has this shape: slPhongLightSlot's fetches, the shaped light's terms
+    ivec2 row = ivec2((light & 255) * 4, light >> 8);
+    slPhongShapedLight(sums, SL_CLUSTER_SHAPE, texelFetch(slLightData, row, 0), texelFetch(slLightData, row + ivec2(1, 0), 0), texelFetch(slLightData, row + ivec2(2, 0), 0), slShadowOf(int(texelFetch(slLightData, row + ivec2(3, 0), 0).x)), p, n, e, specularColor, shininess);
+#else
     slPhongLightSlot(sums, light, p, n, e, specularColor, shininess);
+#endif
   }
 #ifdef SL_DEBUG_LIGHT_COUNT
   slLightsEvaluated = float(global + count);
@@ -101,6 +108,7 @@ export const lightingGlsl = (stage: 'vertex' | 'fragment'): string => /* glsl */
 ${shadowPars(stage)}
 #include <sl_phongLightSlot>
 #include <sl_phongPackedLight>
+#include <sl_phongShapedLight>
 ${UNROLLED_LIGHTS}
 ${INLINE_LIGHT_LOOP}
 ${CLUSTERED_LIGHTS}
@@ -186,7 +194,7 @@ const VERTEX_LIGHTING = /* glsl */ `
   vec3 slP = mvPosition.xyz;
   vec3 slN = normalize(transformedNormal);
 #endif
-  slComputeShadows(slWorldPosition.xyz, vSlShadowNormal); // every factor 1 without SL_SHADOWS
+  slComputeShadows(slWorldPosition.xyz, slShadowNormal); // every factor 1 without SL_SHADOWS
   slViewPosition = mvPosition.xyz;
   SlLightSums slSums = slPhongSceneLights(slP, slN, slEyeVector(slP), specular, max(shininess, 1e-4));
   vSlAmbient = slSums.ambient;
@@ -198,6 +206,15 @@ const VERTEX_LIGHTING = /* glsl */ `
 #endif
 `;
 
+// The world position and shadow normal, handed to the fragment stage only where it reads them:
+// for shadows, or world-space lighting (a program specialised to an unshadowed scene in view
+// space saves their interpolation at every pixel).
+const WORLD_VARYINGS = /* glsl */ `#if defined( SL_LIT ) && ( !defined( SL_SPECIALISED ) || SL_SHADOW_2D_USED > 0 || SL_SHADOW_POINT_USED > 0 || defined( SL_WORLD_SPACE ) )
+#define SL_WORLD_VARYINGS
+varying vec3 vSlWorldPosition;
+varying vec3 vSlShadowNormal;
+#endif`;
+
 /** Whether the surface reads the geometry's uv as vSlUv. */
 const readsUv = (surface: SurfaceChunks): boolean => Object.values(surface).some((chunk) => chunk?.includes('vSlUv'));
 
@@ -207,8 +224,7 @@ export function litVertexShader(surface: SurfaceChunks): string {
   return /* glsl */ `#define PHONG
 varying vec3 vViewPosition;
 ${uv ? 'varying vec2 vSlUv;' : ''}
-varying vec3 vSlWorldPosition;
-varying vec3 vSlShadowNormal;
+${WORLD_VARYINGS}
 #include <common>
 #include <batching_pars_vertex>
 #include <uv_pars_vertex>
@@ -254,9 +270,12 @@ ${surface.vertexBegin ?? ''}
   slWorldPosition = instanceMatrix * slWorldPosition;
 #endif
   slWorldPosition = modelMatrix * slWorldPosition;
-  vSlWorldPosition = slWorldPosition.xyz;
   // as three's shadowmap_vertex: the world normal the shadow lookup is offset along
-  vSlShadowNormal = transformNormalByInverseViewMatrix( transformedNormal, viewMatrix );
+  vec3 slShadowNormal = transformNormalByInverseViewMatrix( transformedNormal, viewMatrix );
+#ifdef SL_WORLD_VARYINGS
+  vSlWorldPosition = slWorldPosition.xyz;
+  vSlShadowNormal = slShadowNormal;
+#endif
   vec4 worldPosition = slWorldPosition;
 #include <envmap_vertex>
 #include <fog_vertex>
@@ -278,7 +297,9 @@ const LIGHTS_FRAGMENT_BEGIN = /* glsl */ `
   slLightsEvaluated = vSlLightsEvaluated;
 #endif
 #else
+#ifdef SL_WORLD_VARYINGS
   slComputeShadows(vSlWorldPosition, vSlShadowNormal);
+#endif
   slViewPosition = geometryPosition;
 #ifdef SL_WORLD_SPACE
   vec3 slP = vSlWorldPosition;
@@ -369,8 +390,7 @@ uniform float shininess;
 uniform float opacity;
 varying vec3 vViewPosition;
 ${uv ? 'varying vec2 vSlUv;' : ''}
-varying vec3 vSlWorldPosition;
-varying vec3 vSlShadowNormal;
+${WORLD_VARYINGS}
 #include <common>
 #include <dithering_pars_fragment>
 #include <color_pars_fragment>

@@ -3,6 +3,7 @@
 // not a twin: no GLSL function computes this. The layout it fills is the GLSL's, stated with
 // the twins (PackedLight in src/reference/lighting/sceneLights.ts).
 import type { Mat3 } from '../../reference/lighting/hemisphereAmbient';
+import { lightShape } from '../../reference/lighting/lightShape';
 import { PACKED_LIGHT_FLOATS, type PackedLight, type PackedLights } from '../../reference/lighting/sceneLights';
 import type { Vec3 } from '../../reference/vec3';
 
@@ -47,9 +48,9 @@ export const NO_CONE = [0, 0, 0, 1] as const;
 
 /**
  * Folds ambient and hemisphere lights into base + gradient·n and packs the rest into one
- * list: first the lights every pixel reads (directional, then point and spot lights of
- * unlimited range), then those of finite range (point, then spot), which clustered culling
- * bins; `global` is how many come first.
+ * list: first the lights every pixel reads (directional, point and spot lights of unlimited
+ * range), then those of finite range, which clustered culling bins; `global` is how many
+ * come first. Within each part the lights are in the order of their shapes (lightShape).
  */
 export function packLights(set: LightSet): PackedLights & { lights: SourcedLight[]; global: number } {
   const ambient: [number, number, number] = [...set.ambient];
@@ -71,8 +72,11 @@ export function packLights(set: LightSet): PackedLights & { lights: SourcedLight
   });
   const directional = set.directional.map((d): SourcedLight => ({ kind: 'DirectionalLight', name: d.name, position: [...unit(d.direction), -1], colorCutoff: [...d.color, 0], spot: NO_CONE, shadowSlot: d.shadowSlot, range: 0 }));
   const unlimited = (L: SourcedLight) => !(L.range > 0);
-  const global = [...directional, ...point.filter(unlimited), ...spot.filter(unlimited)];
-  const finite = [...point, ...spot].filter((L) => !unlimited(L));
+  // by shape within each list (a stable sort: the scene's order among equals), so that a
+  // program made for the scene's shapes (lightFeatures.ts) serves every order of its lights
+  const byShape = (a: SourcedLight, b: SourcedLight) => lightShape(a) - lightShape(b);
+  const global = [...directional, ...point.filter(unlimited), ...spot.filter(unlimited)].sort(byShape);
+  const finite = [...point, ...spot].filter((L) => !unlimited(L)).sort(byShape);
   return { ambient, hemisphereGradient: g as Mat3, lights: [...global, ...finite], global: global.length };
 }
 

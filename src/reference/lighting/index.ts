@@ -11,3 +11,4 @@ export * from './eyeVector';
 export * from './phongModel';
 export * from './sceneLights';
 export * from './clusterIndex';
+export * from './lightShape';
