@@ -37,8 +37,8 @@ const SHADOW_DEFINES = ['SL_SHADOWMAP_BASIC', 'SL_SHADOWMAP_VSM', 'SL_SHADOWMAP_
 export abstract class LitMaterial<Options extends object = object> extends SchemaMaterial<Options> {
   /** Shader sources before the light count is written in (lightLoop 'unrolled'). */
   declare private templates: { vertex: string; fragment: string; count: number };
-  /** What the last draw bound (see onBeforeRender): the pack, and the renderer's shadow state as one number. */
-  declare private bound: { pack: LightPack | null; shadowState: number };
+  /** What the last draw bound (see onBeforeRender): the pack, the renderer's shadow state as one number, and the render() call (frame, scene, camera, renderer) it was made ready for. */
+  declare private bound: { pack: LightPack | null; shadowState: number; frame: number; scene: Object3D | null; camera: Camera | null; renderer: WebGLRenderer | null };
   /** The light-set programs (lightLoop 'auto'): the one drawn with, those compiled in the background. */
   declare private variants: LightPrograms;
   declare disposed: boolean;
@@ -74,7 +74,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
     this.defines = {};
     this.lights = false; // our lights: three's would tie the program to the light count
     this.clipping = true;
-    Object.defineProperty(this, 'bound', { value: { pack: null, shadowState: -1 }, writable: true, configurable: true });
+    Object.defineProperty(this, 'bound', { value: { pack: null, shadowState: -1, frame: -1, scene: null, camera: null, renderer: null }, writable: true, configurable: true });
     Object.defineProperty(this, 'variants', { value: new LightPrograms(this), writable: true, configurable: true });
     Object.defineProperty(this, 'disposed', { value: false, writable: true, configurable: true });
     Object.defineProperty(this, 'warming', { value: false, writable: true, configurable: true });
@@ -129,6 +129,15 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   }
 
   override onBeforeRender(renderer: WebGLRenderer, scene: Object3D, camera: Camera, _geometry?: unknown, object?: Object3D): void {
+    // A material drawn for many meshes in one render() call is made ready once: its uniforms
+    // are the material's, not the mesh's (three refreshes them only when the material changes).
+    const frame = renderer.info.render.frame;
+    const b = this.bound;
+    if (!this.warming && b.frame === frame && b.scene === scene && b.camera === camera && b.renderer === renderer) {
+      if (b.pack) this.variants.seen(renderer, object ?? scene); // the meshes a background compile draws, as they come
+      return;
+    }
+    Object.assign(b, { frame, scene, camera, renderer });
     refreshThreeUniforms(this.uniforms, this as unknown as ThreeFields);
     if (this.warming) return; // the warm-up draw keeps the variant and the pack on
     this.followRenderer(renderer);

@@ -36,9 +36,10 @@ export interface LightVariant {
 
 /** The general program: every light kind, the whole shadow budget; clustered only when the material asks for it. */
 export function generalVariant(o: LoopOptions): LightVariant {
-  const clustered = o.lightCulling === 'clustered';
-  return { key: clustered ? 'general clustered' : 'general', defines: clustered ? { SL_CLUSTERED: '' } : {}, clustered };
+  return o.lightCulling === 'clustered' ? GENERAL_CLUSTERED : GENERAL;
 }
+const GENERAL: LightVariant = { key: 'general', defines: {}, clustered: false };
+const GENERAL_CLUSTERED: LightVariant = { key: 'general clustered', defines: { SL_CLUSTERED: '' }, clustered: true };
 
 /**
  * The program made for exactly what the scene holds (lightLoop 'auto'): up to INLINE_LIGHTS
@@ -48,6 +49,17 @@ export function generalVariant(o: LoopOptions): LightVariant {
  * loop; and only the terms and shadow slots in use.
  */
 export function specialisedVariant(f: LightFeatures, o: LoopOptions): LightVariant {
+  // every material of a pack asks, every frame: made once per features and options
+  let byOptions = made.get(f);
+  if (!byOptions) made.set(f, (byOptions = new Map()));
+  const options = `${o.lightLoop} ${o.lightCulling}`;
+  let variant = byOptions.get(options);
+  if (!variant) byOptions.set(options, (variant = makeVariant(f, o)));
+  return variant;
+}
+const made = new WeakMap<LightFeatures, Map<string, LightVariant>>();
+
+function makeVariant(f: LightFeatures, o: LoopOptions): LightVariant {
   if (o.lightLoop !== 'auto') return generalVariant(o);
   const finite = f.count - f.global;
   const clustered = o.lightCulling === 'clustered' || (o.lightCulling === 'auto' && finite >= CLUSTER_THRESHOLD);

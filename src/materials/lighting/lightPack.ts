@@ -173,6 +173,16 @@ export function updateLightUniforms(u: LightUniforms, set: LightSet, renderer: W
   return packed;
 }
 
+/** The features as they were when nothing changed (the same object: what is made from it is kept), else the new ones. */
+function sameOr(old: LightFeatures, next: LightFeatures): LightFeatures {
+  const same = (Object.keys(next) as (keyof LightFeatures)[]).every((k) => {
+    const a = old[k];
+    const b = next[k];
+    return Array.isArray(a) && Array.isArray(b) ? a.length === b.length && a.every((x, i) => x === b[i]) : a === b;
+  });
+  return same ? old : next;
+}
+
 /** The shape all the lights have, or -1 when they differ or there are none. */
 function commonShape(lights: readonly SourcedLight[]): number {
   const first = lights.length ? lightShape(lights[0]) : -1;
@@ -200,7 +210,7 @@ export class LightPack {
     let shadows2D = 0;
     let shadowsPoint = 0;
     for (const slot of slots.values()) slot < SHADOW_SLOTS_2D ? shadows2D++ : shadowsPoint++;
-    this.features = {
+    this.features = sameOr(this.features, {
       count: packed.lights.length,
       global: packed.global,
       hemisphere: !isZero(u.slHemisphereGradient.value.elements),
@@ -209,7 +219,7 @@ export class LightPack {
       shadowsPoint,
       shapes: packed.lights.length <= INLINE_LIGHTS ? packed.lights.map(lightShape) : [],
       finiteShape: commonShape(packed.lights.slice(packed.global)),
-    };
+    });
     this.clusters.invalidate(packed.lights, packed.global, camera);
   }
 

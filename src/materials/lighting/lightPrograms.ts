@@ -38,8 +38,13 @@ export class LightPrograms {
   /** The variant to draw this pack's lights with, put on the material. */
   choose(pack: LightPack, o: LoopOptions, renderer: WebGLRenderer, scene: Object3D, camera: Camera, object: Object3D): LightVariant {
     this.remember(renderer);
-    const general = generalVariant(o);
     const wanted = specialisedVariant(pack.features, o);
+    // the steady state, most draws: the program made for these lights draws already
+    if (wanted.key === this.drawn?.key && this.compiled.has(wanted.key)) {
+      this.seen(renderer, object);
+      return wanted;
+    }
+    const general = generalVariant(o);
     const now = performance.now();
     if (this.wanted.key !== wanted.key) this.wanted = { key: wanted.key, since: now };
     this.seen(renderer, object);
@@ -70,7 +75,8 @@ export class LightPrograms {
     this.compiled.set(this.drawn.key, current);
   }
 
-  private seen(renderer: WebGLRenderer, object: Object3D): void {
+  /** Notes a mesh this material draws in the current render() call (a background compile draws up to 8 of them). */
+  seen(renderer: WebGLRenderer, object: Object3D): void {
     if (this.frame !== renderer.info.render.frame) {
       this.frame = renderer.info.render.frame;
       this.objects = [];

@@ -21,12 +21,18 @@ interface Lease {
 class PackPool {
   private readonly leases: Lease[] = [];
   private readonly byOwner = new WeakMap<object, Map<string, Lease>>();
+  private last: Lease | null = null;
 
   acquire(owner: object, camera: Camera, space: 'view' | 'world', frame: number): { pack: LightPack; fresh: boolean } {
-    const key = `${camera.uuid}:${space}`;
-    let lease = this.byOwner.get(owner)?.get(key);
-    if (lease && (lease.owner !== owner || lease.camera !== camera)) lease = undefined;
-    lease ??= this.lend(owner, camera, space, key, frame);
+    // the last lease asked for, again: the next mesh of the same scene and camera (no key string made)
+    let lease: Lease | undefined = this.last ?? undefined;
+    if (!lease || lease.owner !== owner || lease.camera !== camera || lease.space !== space) {
+      const key = `${camera.uuid}:${space}`;
+      lease = this.byOwner.get(owner)?.get(key);
+      if (lease && (lease.owner !== owner || lease.camera !== camera)) lease = undefined;
+      lease ??= this.lend(owner, camera, space, key, frame);
+      this.last = lease;
+    }
     const fresh = lease.frame !== frame;
     lease.frame = frame;
     return { pack: lease.pack, fresh };
@@ -52,6 +58,7 @@ class PackPool {
 
   /** Disposes the packs lent to `owner` (a material with lights of its own, being disposed). */
   release(owner: object): void {
+    if (this.last?.owner === owner) this.last = null;
     for (let i = this.leases.length - 1; i >= 0; i--) {
       if (this.leases[i].owner !== owner) continue;
       this.leases[i].pack.dispose();
@@ -66,6 +73,7 @@ class PackPool {
   }
 
   dispose(): void {
+    this.last = null;
     for (const l of this.leases) l.pack.dispose();
     this.leases.length = 0;
   }
