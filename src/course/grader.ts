@@ -7,6 +7,7 @@ import type { Exercise, ExerciseView, ShaderPair, TextureName, UniformValue } fr
 import { resolveTarget, type ResolvedTarget } from './resolve';
 import { createCamera, createGeometry, createTextures } from './scene';
 import { placeSyntaxErrors } from './syntaxLines';
+import { GUARD_CHECK_UNIFORM, guardStage, guardVerdict, readGuardPicture, type GuardReading } from './guard';
 
 /** Grading renders this many pixels a side per view: small, as CPU rasterisers are slow. */
 export const GRADE_SIZE = 128;
@@ -17,7 +18,23 @@ export interface CompileFailure {
   log: string;
   diagnostics: EditorDiagnostic[];
 }
-export type ShaderResult = { ok: true; pictures: Picture[] } | { ok: false; failure: CompileFailure };
+/** `tooLong`: the loop guard stopped the code's loops at the check draw; in words, what was too long (nothing else was drawn). */
+export type ShaderResult = { ok: true; pictures: Picture[] } | { ok: false; failure: CompileFailure } | { ok: false; tooLong: string };
+
+/**
+ * The loop guard's budgets (src/course/guard): loop iterations one pixel, and one vertex, may
+ * run. A vertex's is smaller: every draw runs all of the mesh's vertices (the knot's 3 000).
+ */
+export const FRAGMENT_GUARD_BUDGET = 1024;
+export const VERTEX_GUARD_BUDGET = 256;
+/** The check draw's size a side: 32×32 pixels at the full budget take 25–200 ms on SwiftShader. */
+export const CHECK_SIZE = 32;
+/**
+ * Loop iterations one view's GRADE_SIZE draw may run, all pixels together, estimated from the
+ * check: about 0.1 s on SwiftShader at 15–60 ns an iteration, so that all the views of a check
+ * together keep the page answering well within a second.
+ */
+export const VIEW_ITERATION_LIMIT = 2_000_000;
 
 /** An exercise as the grader keys its cache: the set it is from, and the exercise. */
 export interface Graded {
@@ -72,30 +89,50 @@ export class Grader {
     return r;
   }
 
-  /** ShaderMaterial code drawn in every view, or its compile errors at the lines of the code given. */
-  shaderPictures(ex: Exercise, code: ShaderPair): ShaderResult {
+  /**
+   * ShaderMaterial code drawn in every view, or its compile errors at the lines of the code
+   * given. Guarded (the default): its loops are bounded (src/course/guard), and each view is
+   * first drawn CHECK_SIZE² with the guard's check on; when the loops were stopped or would
+   * run too long at GRADE_SIZE, that is the result, in words, and nothing more is drawn.
+   * `guard: false` draws the code as written (the guard's own test compares the two).
+   */
+  shaderPictures(ex: Exercise, code: ShaderPair, { guard = true }: { guard?: boolean } = {}): ShaderResult {
     // three keeps the uniforms object a program was built with: one object, its values set per view
     const uniforms = this.uniformsOf(ex.views[0]);
+    const check = { value: false };
+    if (guard) uniforms[GUARD_CHECK_UNIFORM] = check;
+    const stage = (text: string, s: 'vertex' | 'fragment') =>
+      guard ? guardStage(text, s, { budget: s === 'vertex' ? VERTEX_GUARD_BUDGET : FRAGMENT_GUARD_BUDGET, numberLines: withLineNumbers }).text : withLineNumbers(text);
     const material = new ShaderMaterial({
-      vertexShader: withLineNumbers(code.vertex),
-      fragmentShader: withLineNumbers(code.fragment),
+      vertexShader: stage(code.vertex, 'vertex'),
+      fragmentShader: stage(code.fragment, 'fragment'),
       uniforms,
       side: ex.doubleSided ? DoubleSide : FrontSide,
       vertexColors: ex.vertexColors === true,
     });
     let failure: ShaderFailure | null = null;
     const stop = watchShaderErrors(this.renderer, (f) => (failure ??= f));
+    const failed = (): ShaderResult | null => {
+      const f = failure as ShaderFailure | null; // set by the callback during a draw
+      if (!f) return null;
+      const source = f.stage === 'vertex' ? code.vertex : code.fragment;
+      const parsed = parseShaderLog(f.log, { lineCount: source.split('\n').length });
+      return { ok: false, failure: { stage: f.stage, log: f.log, diagnostics: f.stage === 'link' ? parsed : placeSyntaxErrors(parsed, source) } };
+    };
     try {
       const pictures: Picture[] = [];
       for (const view of ex.views) {
         for (const [k, u] of Object.entries(this.uniformsOf(view))) uniforms[k].value = u.value;
-        pictures.push(this.draw(ex, view, material));
-        const f = failure as ShaderFailure | null; // set by the callback during draw()
-        if (f) {
-          const source = f.stage === 'vertex' ? code.vertex : code.fragment;
-          const parsed = parseShaderLog(f.log, { lineCount: source.split('\n').length });
-          return { ok: false, failure: { stage: f.stage, log: f.log, diagnostics: f.stage === 'link' ? parsed : placeSyntaxErrors(parsed, source) } };
+        if (guard) {
+          check.value = true;
+          const reading = readGuardPicture(this.render(ex, view, material, CHECK_SIZE));
+          check.value = false;
+          const tooLong = failed() ?? guardResult(reading, view.label);
+          if (tooLong) return tooLong;
         }
+        pictures.push(this.draw(ex, view, material));
+        const f = failed();
+        if (f) return f;
       }
       return { ok: true, pictures };
     } finally {
@@ -127,6 +164,16 @@ export class Grader {
   }
 
   private draw(ex: Exercise, view: ExerciseView, material: Material, ambientLight?: readonly [number, number, number]): Picture {
+    const raw = this.render(ex, view, material, GRADE_SIZE, ambientLight);
+    // GL reads bottom row first; pictures are top row first
+    const data = new Uint8Array(raw.length);
+    const row = GRADE_SIZE * 4;
+    for (let y = 0; y < GRADE_SIZE; y++) data.set(raw.subarray((GRADE_SIZE - 1 - y) * row, (GRADE_SIZE - y) * row), y * row);
+    return { width: GRADE_SIZE, height: GRADE_SIZE, data };
+  }
+
+  /** The view drawn size×size into the grading target (its corner), cleared to 0 0 0 0, read back bottom row first. */
+  private render(ex: Exercise, view: ExerciseView, material: Material, size: number, ambientLight?: readonly [number, number, number]): Uint8Array {
     const scene = new Scene();
     const mesh = new Mesh(this.geometry(ex), material);
     if (view.rotation) mesh.rotation.set(...view.rotation);
@@ -137,17 +184,15 @@ export class Grader {
       ambient.color.setRGB(...ambientLight);
       scene.add(ambient);
     }
+    this.target.viewport.set(0, 0, size, size);
     this.renderer.setRenderTarget(this.target);
     this.renderer.clear();
     this.renderer.render(scene, createCamera(view));
-    const raw = new Uint8Array(GRADE_SIZE * GRADE_SIZE * 4);
-    this.renderer.readRenderTargetPixels(this.target, 0, 0, GRADE_SIZE, GRADE_SIZE, raw);
+    const raw = new Uint8Array(size * size * 4);
+    this.renderer.readRenderTargetPixels(this.target, 0, 0, size, size, raw);
     this.renderer.setRenderTarget(null);
-    // GL reads bottom row first; pictures are top row first
-    const data = new Uint8Array(raw.length);
-    const row = GRADE_SIZE * 4;
-    for (let y = 0; y < GRADE_SIZE; y++) data.set(raw.subarray((GRADE_SIZE - 1 - y) * row, (GRADE_SIZE - y) * row), y * row);
-    return { width: GRADE_SIZE, height: GRADE_SIZE, data };
+    this.target.viewport.set(0, 0, GRADE_SIZE, GRADE_SIZE);
+    return raw;
   }
 
   dispose(): void {
@@ -160,3 +205,15 @@ export class Grader {
 }
 
 const isTextureRef = (v: unknown): v is { texture: TextureName } => typeof v === 'object' && v !== null && !Array.isArray(v) && Object.keys(v).length === 1 && 'texture' in v;
+
+/** What the check draw of one view says: the guard stopped the loops, or the full draw would run too long; null when neither. */
+function guardResult(reading: GuardReading, label: string): ShaderResult | null {
+  const stopped = guardVerdict(reading, { budget: reading.vertexTripped ? VERTEX_GUARD_BUDGET : FRAGMENT_GUARD_BUDGET });
+  if (stopped) return { ok: false, tooLong: `View “${label}”: ${stopped} Nothing was graded.` };
+  const estimate = reading.totalIterations * (GRADE_SIZE / CHECK_SIZE) ** 2;
+  if (estimate <= VIEW_ITERATION_LIMIT) return null;
+  return {
+    ok: false,
+    tooLong: `View “${label}”: the shader's loops would run about ${(estimate / 1e6).toFixed(1)} million iterations to draw this view (at most ${reading.maxIterations} for one pixel); grading draws at most ${VIEW_ITERATION_LIMIT / 1e6} million a view, so that the page keeps answering. Nothing was graded.`,
+  };
+}

@@ -18,6 +18,7 @@ const flatPictures = (pictures: Picture[]) => pictures.every((p) => distinctColo
 export function targetOf(grader: Grader, g: Graded): { ok: true; pictures: Picture[] } | { ok: false; message: string } {
   const t = grader.targetPictures(g);
   if (t.ok) return t;
+  if ('tooLong' in t) return { ok: false, message: `exercise ${g.ex.id}: its solution cannot be the target: ${t.tooLong}` };
   const d = t.failure.diagnostics[0];
   return { ok: false, message: `exercise ${g.ex.id}: its solution's ${t.failure.stage} shader does not compile${d ? ` (line ${d.line}: ${d.message})` : `: ${t.failure.log}`}, so it cannot be the target` };
 }
@@ -34,7 +35,7 @@ export function grade(grader: Grader, g: Graded, submitted: ShaderPair): Outcome
   const { ex } = g;
   const warnings = unsetUniforms(code, ex.views);
   const r = grader.shaderPictures(ex, code);
-  if (!r.ok) return { kind: 'error', failure: r.failure, warnings };
+  if (!r.ok) return 'tooLong' in r ? { kind: 'refused', message: r.tooLong } : { kind: 'error', failure: r.failure, warnings };
   const targets = targetOf(grader, g);
   if (!targets.ok) return { kind: 'refused', message: targets.message };
   const diffs = r.pictures.map((p, i) => compare(p, targets.pictures[i]));

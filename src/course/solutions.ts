@@ -9,6 +9,7 @@ export function solutionFaults(grader: Grader, set: ExerciseSet, setKey: string)
   return set.exercises.flatMap((ex, i) => {
     const r = grader.knownPictures({ setKey, ex }, 'solution', ex.solution);
     if (r.ok) return [];
+    if ('tooLong' in r) return [`exercises[${i}].solution was not run to the end: ${r.tooLong}`];
     const d = r.failure.diagnostics[0];
     const where = r.failure.stage === 'link' ? 'does not link' : `.${r.failure.stage} does not compile`;
     return [`exercises[${i}].solution${where}${d ? ` (line ${d.line}: ${d.message})` : `: ${r.failure.log}`}`];

@@ -4,6 +4,12 @@ import { grade, targetOf } from '../../../course/grading';
 import type { Results } from './resultsView';
 import type { Workspace } from './workspace';
 import type { ShaderPair } from '../../../course/format';
+import { inFlight, type MarkStore } from '../../../course/guard/inFlight';
+
+/** The prefix of the "being checked" marks in localStorage (src/course/guard/inFlight.ts). */
+export const IN_FLIGHT_PREFIX = 'shading-lab.exercises';
+const flightKey = (g: Graded) => `${g.setKey}/${g.ex.id}`;
+const flightCode = (code: ShaderPair) => `${code.vertex}\n//--- fragment ---\n${code.fragment}`;
 
 export interface CheckerDeps {
   ctx: PageContext;
@@ -18,6 +24,19 @@ export interface CheckerDeps {
   attempted(g: Graded, code: ShaderPair, passed: boolean): void;
   /** After every verdict (the page's rendered signal). */
   shown(): void;
+  /** Where the marks are kept (localStorage; null when the browser gives none). */
+  store: MarkStore | null;
+}
+
+export interface Checker {
+  run(reveal: boolean): void;
+  /**
+   * When `code` was being checked as the page last stopped (it froze or crashed in the
+   * check), shows it as held, with the message and a button to check it, and says true;
+   * else false (check it as usual).
+   */
+  held(g: Graded, code: ShaderPair): boolean;
+  dispose(): void;
 }
 
 /**
@@ -25,7 +44,9 @@ export interface CheckerDeps {
  * synchronously) the verdict or the compile errors. document.body.dataset.graded says
  * '<exercise>:pass|fail|error' once a verdict is shown, and is cleared while one is pending.
  */
-export function createChecker(d: CheckerDeps): { run(reveal: boolean): void; dispose(): void } {
+export function createChecker(d: CheckerDeps): Checker {
+  const noStore: MarkStore = { getItem: () => null, setItem: () => {}, removeItem: () => {} };
+  const flight = inFlight(d.store ?? noStore, IN_FLIGHT_PREFIX);
   let token = 0;
   let shownTargets = '';
   let disposed = false;
@@ -62,18 +83,40 @@ export function createChecker(d: CheckerDeps): { run(reveal: boolean): void; dis
     return outcome.verdict.pass ? 'pass' : 'fail';
   };
 
-  return {
-    run(reveal) {
-      delete document.body.dataset.graded;
-      d.results.checking();
-      const mine = ++token;
-      // Let the page paint "Checking…" first.
-      window.setTimeout(() => {
-        if (disposed || mine !== token) return;
-        const { g, solutionShown } = d.current();
+  const run = (reveal: boolean) => {
+    delete document.body.dataset.graded;
+    d.results.checking();
+    const mine = ++token;
+    // Let the page paint "Checking…" first.
+    window.setTimeout(() => {
+      if (disposed || mine !== token) return;
+      const { g, solutionShown } = d.current();
+      // marked while it runs: if the page dies in the check, the next load holds this code back
+      flight.begin(flightKey(g), flightCode(d.ws.code()));
+      try {
         document.body.dataset.graded = `${g.ex.id}:${verdictFor(g, solutionShown, reveal)}`;
-        d.shown();
-      }, 0);
+      } finally {
+        flight.end(flightKey(g));
+      }
+      d.shown();
+    }, 0);
+  };
+
+  return {
+    run,
+    held(g, code) {
+      const message = flight.left(flightKey(g), flightCode(code));
+      if (message === null) return false;
+      ++token; // a check already queued is for the code before
+      if (shownTargets !== `${g.setKey}/${g.ex.id}`) {
+        d.results.setExercise(g.ex, null);
+        shownTargets = '';
+      }
+      d.results.showHeld(message, () => run(true));
+      d.ctx.report([...d.problems, `${g.ex.title}: ${message}`]);
+      document.body.dataset.graded = `${g.ex.id}:held`;
+      d.shown();
+      return true;
     },
     dispose() {
       disposed = true;

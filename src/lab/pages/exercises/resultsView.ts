@@ -3,7 +3,7 @@ import type { Exercise } from '../../../course/format';
 import type { CompileFailure } from '../../../course/grader';
 import { PASS_P99, type Verdict } from '../../../course/verdict';
 import { blend, heatColour, heatmapPixels, heatPosition, LEGEND_TICKS, onBackground, type CompareMode } from './heatmap';
-import { el } from './ui';
+import { button, el } from './ui';
 
 export interface Results {
   /** A new exercise: its views' rows, the targets drawn (null: the set's target cannot be drawn). */
@@ -12,6 +12,8 @@ export interface Results {
   showVerdict(verdict: Verdict, yours: Picture[], diffs: Difference[]): void;
   showCompileError(failure: CompileFailure, warnings: readonly string[]): void;
   showRefused(message: string): void;
+  /** Code not run on load (it was being checked when the page last stopped): why, and a button that checks it. */
+  showHeld(message: string, run: () => void): void;
   /** A note under the verdict (solution shown, share link…); '' clears it. */
   note(text: string): void;
 }
@@ -110,9 +112,12 @@ export function createResults(host: HTMLElement): Results {
   const diagnosis = el('ul', 'ex-diagnosis');
   const warningList = el('ul', 'ex-warnings');
   const noteLine = el('p', 'ex-note');
+  const runHeld = button('ex-btn ex-btn-primary ex-run-held', 'Run the check', 'Check this code now (the loop guard stops loops that run too long)', () => heldRun?.());
+  runHeld.hidden = true;
+  let heldRun: (() => void) | null = null;
   const head = el('div', 'ex-verdict-head');
   head.append(badge, summary);
-  verdictBox.append(head, diagnosis, warningList, noteLine);
+  verdictBox.append(head, diagnosis, warningList, runHeld, noteLine);
   const grid = el('div', 'ex-grid');
   let rows: Row[] = [];
   const repaint = () => rows.forEach(paintThird);
@@ -127,6 +132,8 @@ export function createResults(host: HTMLElement): Results {
     paint(r.diff, side, side, mode === 'difference' ? heatmapPixels(r.errors) : blend(r.target, r.mine, side, mode, modes.amount()));
   }
   const setBadge = (kind: 'pass' | 'fail' | 'error' | 'busy', text: string) => {
+    runHeld.hidden = true;
+    heldRun = null;
     badge.className = `ex-badge ex-badge-${kind}`;
     badge.textContent = text;
   };
@@ -195,6 +202,15 @@ export function createResults(host: HTMLElement): Results {
       lines(diagnosis, []);
       lines(warningList, []);
       clearYours();
+    },
+    showHeld(message, run) {
+      setBadge('error', 'Not run');
+      summary.textContent = message;
+      lines(diagnosis, []);
+      lines(warningList, []);
+      clearYours();
+      heldRun = run;
+      runHeld.hidden = false;
     },
     note(text) {
       noteLine.textContent = text;

@@ -180,6 +180,7 @@ export function createSession({ ctx, state, problems, page, work, side, shown }:
       keep(passed ? withPassed(next, x.setKey, x.ex.id) : next);
     },
     shown,
+    store: storage(),
   });
   const controls = createSetControls(ctx.panel, page, {
     loaded: (l) => void accept(l, true),
@@ -203,7 +204,8 @@ export function createSession({ ctx, state, problems, page, work, side, shown }:
     setSolutionShown(false);
     ws.setCode(code);
     list.render(catalog.sets(), progress, g);
-    check(false);
+    // code that was being checked when the page last stopped is shown, not run
+    if (!checker.held(g, code)) check(false);
   };
 
   /** A set loaded (URL, file, drop): shown in the list (and opened at its first exercise when `openIt`), or refused in words. */

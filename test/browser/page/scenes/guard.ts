@@ -25,10 +25,11 @@ export function guardSolutionDiffs(): SolutionDiff[] {
     return EXERCISES.map((ex) => {
       const v = guardStage(ex.solution.vertex, 'vertex');
       const f = guardStage(ex.solution.fragment, 'fragment');
-      const plain = grader.shaderPictures(ex, ex.solution);
-      const guarded = grader.shaderPictures(ex, { vertex: v.text, fragment: f.text });
-      if (!plain.ok) throw new Error(`${ex.id}: the solution does not compile: ${plain.failure.log}`);
-      if (!guarded.ok) throw new Error(`${ex.id}: the guarded solution does not compile: ${guarded.failure.log}`);
+      // as written, and as the grader draws it (guarded, with its check draw first)
+      const plain = grader.shaderPictures(ex, ex.solution, { guard: false });
+      const guarded = grader.shaderPictures(ex, ex.solution);
+      if (!plain.ok) throw new Error(`${ex.id}: the solution does not compile: ${JSON.stringify(plain)}`);
+      if (!guarded.ok) throw new Error(`${ex.id}: the guarded solution was not drawn: ${JSON.stringify(guarded)}`);
       let max = 0;
       let drawn = 0;
       plain.pictures.forEach((p, i) => {
