@@ -22,6 +22,12 @@ describe('the loop guard changes no picture of a correct shader', () => {
     }
   });
 
+  it('every built-in exercise solution grades as passing with the guard on (as the page grades it)', async () => {
+    const grades = await h.call<{ id: string; kind: string; pass: boolean; said: string }[]>('guardSolutionGrades');
+    expect(grades.length).toBeGreaterThanOrEqual(30);
+    for (const g of grades) expect(g, g.said).toMatchObject({ id: g.id, kind: 'verdict', pass: true });
+  });
+
   // Loops that end well within the budget: for with a uniform bound, nested, do, while with
   // break, continue, a loop without braces, discard.
   const LOOPS = `varying vec2 vUv;

@@ -20,20 +20,13 @@
  *   end(id) after; on load, left(id, code) gives the message for a draft that was being
  *   checked when the page died (show it with a Run button instead of running it).
  *
- * The Exercises page (src/lab/pages/exercises, or src/course once moved) is integrated here
- * only for its share links (shareLink.ts decodes through inflateLimited/checkSourceSize).
- * Its grader's integration point is Grader.shaderPictures(ex, code):
- *   1. refuse `guardLoops(code.vertex|fragment).unguarded` (reason in words);
- *   2. build the ShaderMaterial from `guardStage(code.vertex, 'vertex', { numberLines: withLineNumbers }).text`
- *      (and the fragment likewise) instead of `withLineNumbers(code…)`, with
- *      `uniforms.slGuardCheck = { value: false }`;
- *   3. before drawing the views at GRADE_SIZE, draw the first view at 32×32 with
- *      slGuardCheck.value = true, readGuardPicture() the pixels, and if guardVerdict() says
- *      something, show it as the verdict (not a picture); a 128×128 draw of a loop that
- *      spends its whole budget takes 0.3–2.3 s on SwiftShader, the 32×32 check 25–200 ms
- *      (test/browser/guard.solutions.test.ts draws every solution guarded: 0/255);
- *   4. wrap the check in inFlight: begin(ex.id, code) before, end(ex.id) after; on load,
- *      left(ex.id, draft) !== null → show the draft and the message with a Run button.
+ * The Exercises grader (src/course/grader.ts, Grader.shaderPictures) guards every shader it
+ * draws (the student's, a link's, a draft's, a file's solution and mistakes): both stages,
+ * each view drawn 32×32 with slGuardCheck on before its GRADE_SIZE draw, what guardVerdict
+ * says (or a full draw estimated too long) being the result in words; guardHook.ts refuses
+ * what the guard cannot bound or what is too long, before anything compiles; the page's
+ * checker (src/lab/pages/exercises/checker.ts) marks each check with inFlight and holds code
+ * whose mark survived the page. Figures: test/browser/guard.exercises.test.ts.
  * Measured figures and why a single small check draw and not tiles: see guardShader.ts
  * and src/lab/pages/editor/guardCheck.ts.
  */

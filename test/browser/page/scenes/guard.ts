@@ -7,6 +7,7 @@ import { readGuardPicture, type GuardReading } from '../../../../src/course/guar
 import { BUILT_IN } from '../../../../src/course/sets';
 const EXERCISES = BUILT_IN.exercises;
 import { Grader } from '../../../../src/course/grader';
+import { grade } from '../../../../src/course/grading';
 import { renderer } from '../../../../tools/page/gl';
 
 export interface SolutionDiff {
@@ -40,6 +41,20 @@ export function guardSolutionDiffs(): SolutionDiff[] {
         }
       });
       return { id: ex.id, views: plain.pictures.length, max, drawn, loops: v.loops + f.loops };
+    });
+  } finally {
+    grader.dispose();
+  }
+}
+
+/** Every built-in solution graded as the page grades it (the guard on): what the grader said. */
+export function guardSolutionGrades(): { id: string; kind: string; pass: boolean; said: string }[] {
+  const grader = new Grader();
+  try {
+    return EXERCISES.map((ex) => {
+      const o = grade(grader, { setKey: 'built-in', ex }, ex.solution);
+      if (o.kind === 'verdict') return { id: ex.id, kind: o.kind, pass: o.verdict.pass, said: o.verdict.summary };
+      return { id: ex.id, kind: o.kind, pass: false, said: o.kind === 'refused' ? o.message : o.failure.log };
     });
   } finally {
     grader.dispose();
