@@ -1,3 +1,4 @@
+import { checkSourceSize } from './guard/sourceSize';
 import type { Triple } from './format';
 
 // The field readers of the set's validation: each takes a value and its path in the file,
@@ -46,7 +47,8 @@ export function text(v: unknown, path: string, max = 2000): string {
 
 export function code(v: unknown, path: string): string {
   if (typeof v !== 'string') return fail(path, v, 'GLSL source as a string');
-  if (v.length > 20_000) throw new FieldError(`${path}: ${v.length} characters; at most 20000`);
+  const tooLong = checkSourceSize(path, v);
+  if (tooLong) throw new FieldError(tooLong);
   return v;
 }
 

@@ -13,8 +13,38 @@ export const MAX_SET_BYTES = 2_000_000;
 const refused = (source: string, errors: string[]): Loaded => ({ ok: false, source, errors });
 
 export function fromText(textOfFile: string, source: string): Loaded {
+  if (textOfFile.length > MAX_SET_BYTES) return refused(source, [`${source} is ${textOfFile.length} characters; a set has at most ${MAX_SET_BYTES}`]);
   const r = parseSet(textOfFile);
   return r.ok ? { ok: true, set: r.value, source } : refused(source, r.errors);
+}
+
+/**
+ * The body as text, read (and inflated by the browser, for a compressed answer) only up to
+ * `limit` bytes: null past it, the rest never read. A small compressed answer can inflate to
+ * far more than it says (Content-Length counts the compressed bytes).
+ */
+async function readLimited(response: Response, limit: number): Promise<string | null> {
+  if (!response.body) return '';
+  const reader = response.body.getReader();
+  const chunks: Uint8Array[] = [];
+  let size = 0;
+  for (;;) {
+    const { done, value } = await reader.read();
+    if (done) break;
+    size += value.length;
+    if (size > limit) {
+      await reader.cancel();
+      return null;
+    }
+    chunks.push(value);
+  }
+  const all = new Uint8Array(size);
+  let at = 0;
+  for (const c of chunks) {
+    all.set(c, at);
+    at += c.length;
+  }
+  return new TextDecoder().decode(all);
 }
 
 /** `url` relative to the page (`base`) or absolute, http(s) only. */
@@ -29,8 +59,8 @@ export async function fromUrl(url: string, base: string, fetcher: typeof fetch =
   try {
     const response = await fetcher(resolved.href);
     if (!response.ok) return refused(url, [`fetching ${resolved.href} answered ${response.status} ${response.statusText}`.trim()]);
-    const body = await response.text();
-    if (body.length > MAX_SET_BYTES) return refused(url, [`${resolved.href} is ${body.length} characters; a set has at most ${MAX_SET_BYTES}`]);
+    const body = await readLimited(response, MAX_SET_BYTES);
+    if (body === null) return refused(url, [`${resolved.href} is more than ${MAX_SET_BYTES} bytes once read (and inflated, when the server compressed it); a set has at most ${MAX_SET_BYTES}`]);
     return fromText(body, resolved.href);
   } catch (e) {
     return refused(url, [`fetching ${resolved.href} failed: ${(e as Error).message}`]);
