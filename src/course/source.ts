@@ -8,11 +8,18 @@ export function stripComments(src: string): string {
   return src.replace(/\/\*[\s\S]*?\*\//g, (c) => c.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, '');
 }
 
+/**
+ * A forbidden token as found in code: a word as a whole word (`if`, not `gif`), and `?`, the
+ * ternary operator, as itself (it is a branch too; GLSL has no strings, so outside comments a
+ * `?` is always one).
+ */
+const tokenPattern = (token: string) => (token === '?' ? /\?/ : new RegExp(`\\b${token}\\b`));
+
 /** The messages of the rules the code breaks, each once, with the stage and line of the first use. */
 export function brokenRules(rules: Rules | undefined, code: ShaderPair): string[] {
   const out: string[] = [];
   for (const rule of rules?.forbid ?? []) {
-    const word = new RegExp(`\\b${rule.token}\\b`);
+    const word = tokenPattern(rule.token);
     for (const stage of ['vertex', 'fragment'] as const) {
       const lines = stripComments(code[stage]).split('\n');
       const at = lines.findIndex((l) => word.test(l));

@@ -51,13 +51,16 @@ function mistake(v: unknown, path: string): Mistake {
   return { id: id(own(o, 'id'), `${path}.id`), message: text(own(o, 'message'), `${path}.message`, 600), code: pair(own(o, 'code'), `${path}.code`) };
 }
 
+/** What a rule may forbid: a GLSL word, or `?` (the ternary `a ? b : c`, a branch too). */
+const FORBIDDEN_TOKEN = /^(?:[A-Za-z_][A-Za-z0-9_]*|\?)$/;
+
 function rules(v: unknown, path: string): Rules {
   const o = object(v, path, ['forbid'], []);
   if (!has(o, 'forbid')) return {};
   const forbid = list(own(o, 'forbid'), `${path}.forbid`, 1, (x, p) => {
     const r = object(x, p, ['token', 'message'], ['token', 'message']);
     const token = own(r, 'token');
-    if (typeof token !== 'string' || !/^[A-Za-z_][A-Za-z0-9_]*$/.test(token)) fail(`${p}.token`, token, 'a GLSL word such as "if" or "for"');
+    if (typeof token !== 'string' || !FORBIDDEN_TOKEN.test(token)) fail(`${p}.token`, token, 'a GLSL word such as "if" or "for", or "?" (the ternary operator)');
     return { token: token as string, message: text(own(r, 'message'), `${p}.message`, 600) };
   });
   return { forbid };

@@ -141,6 +141,19 @@ describe('source checks', () => {
     expect(stripComments('a // b\nc /* d\ne */ f')).toBe('a \nc     \n     f');
   });
 
+  it('a ternary `?:` is a branch too: found in code, not in comments, where an exercise forbids branches', () => {
+    const ternary = { vertex: stripes.solution.vertex, fragment: 'void main() {\n  // a ? b : c would be shorter\n  /* why? */ float x = 1.0;\n  gl_FragColor = vec4(x > 0.5 ? 1.0 : 0.0);\n}' };
+    expect(brokenRules(stripes.rules, ternary)).toEqual(['The ternary a ? b : c is a branch too: pick the colour with step and mix. (“?” in the fragment shader, line 4)']);
+    const commentsOnly = { vertex: stripes.solution.vertex, fragment: '// which? a ? b : c\n/* and? */\nvoid main() { gl_FragColor = vec4(1.0); }' };
+    expect(brokenRules(stripes.rules, commentsOnly)).toEqual([]);
+    const builtIns = BUILT_IN.exercises.find((e) => e.id === 'built-ins')!;
+    expect(brokenRules(builtIns.rules, { vertex: '', fragment: 'void main() { float t = 0.3 < 0.5 ? 1.0 : 0.0; }' })).toHaveLength(1);
+    // both words and "?" in the format; anything else is refused naming the field
+    const set = clone();
+    set.exercises[12].rules.forbid.push({ token: '?:', message: 'no' });
+    expect(refusal(set)).toMatch(/exercises\[12\]\.rules\.forbid\[2\]\.token: got "\?:"; expected a GLSL word such as "if" or "for", or "\?" \(the ternary operator\)/);
+  });
+
   it('warns of a declared uniform no view sets, naming the likely one', () => {
     const code = { vertex: 'uniform float time;\nvoid main() {}', fragment: 'uniform vec3 color1;\nuniform vec3 colr2;\nuniform float unheard;\nuniform mat3 normalMatrix;' };
     expect(unsetUniforms(code, stripes.views)).toEqual([

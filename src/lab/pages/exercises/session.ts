@@ -2,18 +2,18 @@ import type { PageContext } from '../../core/page';
 import type { PageState } from '../../core/pageState';
 import type { ShaderPair } from '../../../course/format';
 import { Grader, type Graded } from '../../../course/grader';
-import { fromUrl, type Loaded } from '../../../course/load';
-import { solutionFaults } from '../../../course/solutions';
+import type { Loaded } from '../../../course/load';
 import { loadProgress, saveProgress, setOf, withAttempt, withDraft, withPassed, type Progress } from '../../../course/progress';
 import { buildResults, RESULTS_FILE_NAME } from '../../../course/results';
 import { BUILT_IN_KEY } from '../../../course/sets';
 import { createCatalog } from './catalog';
-import { createChecker } from './checker';
-import { createExerciseList } from './list';
+import { createChecker, type Checker } from './checker';
+import { createExerciseList, type ExerciseList } from './list';
 import { createResults } from './resultsView';
 import { createSetControls } from './setLoader';
-import { decodeShare, encodeShare } from './shareLink';
-import { createWorkspace, type Workspace } from './workspace';
+import { admitSet, startSession, type Catalog } from './sessionStart';
+import { encodeShare } from './shareLink';
+import { createWorkspace, type Workspace, type WorkspaceActions } from './workspace';
 
 const AUTO_CHECK_MS = 800;
 
@@ -58,182 +58,163 @@ function download(name: string, text: string): void {
   window.setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-type Catalog = ReturnType<typeof createCatalog>;
-
-/** A loaded set checked (its solutions compile) and added to the catalog, or why not, in words. */
-function admitSet(given: Loaded, grader: Grader, catalog: Catalog): { ok: true; said: string; first: Graded } | { ok: false; head: string; errors: string[] } {
-  const key = /^https?:/.test(given.source) ? given.source : `file:${given.source}`;
-  const errors = given.ok ? solutionFaults(grader, given.set, key) : given.errors;
-  if (!given.ok || errors.length) return { ok: false, head: `The exercise set ${given.source} was refused; the exercises already here keep working.`, errors };
-  const { set } = given;
-  catalog.add({ key, set, source: given.source });
-  return { ok: true, said: `Loaded “${set.title}”: ${set.exercises.length} exercise${set.exercises.length === 1 ? '' : 's'} from ${given.source}.`, first: { setKey: key, ex: set.exercises[0] } };
-}
-
-interface StartDeps {
-  ctx: PageContext;
-  state: PageState;
-  problems: string[];
+/** What one student's session holds: the exercise shown, their progress, and the page's parts (made once the session is). */
+interface Core {
+  deps: SessionDeps;
+  grader: Grader;
   catalog: Catalog;
-  accept(l: Loaded, openIt: boolean): boolean;
-  open(g: Graded, code: ShaderPair): void;
-  draftOf(g: Graded): ShaderPair;
-  saveUrl(code: string): void;
-  gone(): boolean;
+  g: Graded;
+  progress: Progress;
+  hintsShown: number;
+  solutionShown: boolean;
+  /** The student's code while the solution is in the editors. */
+  mine: ShaderPair | null;
+  timer: number;
+  disposed: boolean;
+  ws: Workspace;
+  checker: Checker;
+  list: ExerciseList;
+  controls: ReturnType<typeof createSetControls>;
 }
 
-/** The URL's set (fetched first), its exercise, with the link's shared code (checked first) or the student's own. */
-async function startSession(linkCode: string, { ctx, state, problems, catalog, accept, open, draftOf, saveUrl, gone }: StartDeps): Promise<void> {
-  const wanted = state.values.ex as string;
-  const setUrl = state.values.set as string;
-  if (setUrl) {
-    const l = await fromUrl(setUrl, location.href);
-    if (gone()) return;
-    accept(l, false);
-  }
-  const found = catalog.find(wanted);
-  const fromState = found ?? catalog.first();
-  if (!found) problems.push(`ex=${JSON.stringify(wanted)}: no exercise of that id in the sets shown; the first one is shown instead.`);
-  ctx.report(problems);
-  if (!linkCode) return open(fromState, draftOf(fromState));
-  const decoded = await decodeShare(linkCode);
-  if (gone()) return;
-  const shared = decoded.ok ? catalog.find(decoded.value.exercise, fromState.setKey) : null;
-  if (decoded.ok && shared) return open(shared, decoded.value);
-  problems.push(decoded.ok ? `This link names an exercise this lab does not have ("${decoded.value.exercise}"): its code was not loaded.` : decoded.message);
-  ctx.report(problems);
-  saveUrl('');
-  open(fromState, draftOf(fromState));
-}
-
-/** One student at one exercise of one set: the editors, the checks, hints, solution, sets, progress, export and sharing. */
-export function createSession({ ctx, state, problems, page, work, side, shown }: SessionDeps) {
-  const grader = new Grader();
-  const catalog = createCatalog();
-  const loadedProgress = loadProgress(storage(), BUILT_IN_KEY);
-  if (loadedProgress.problem) problems.push(loadedProgress.problem);
-  let progress: Progress = loadedProgress.progress;
-  let g: Graded = catalog.first();
-  let hintsShown = 0;
-  let solutionShown = false;
-  let mine: ShaderPair | null = null;
-  let timer = 0;
-  let disposed = false;
-
+/** The session's moves, over its core: keeping progress and the URL, checking, opening an exercise, taking a set. */
+function sessionOps(c: Core) {
   const keep = (next: Progress) => {
-    progress = next;
-    saveProgress(storage(), progress);
-    list.render(catalog.sets(), progress, g);
+    c.progress = next;
+    saveProgress(storage(), c.progress);
+    c.list.render(c.catalog.sets(), c.progress, c.g);
   };
   const saveUrl = (code: string) => {
-    state.set('ex', g.ex.id);
-    state.set('code', code);
-    state.save();
+    c.deps.state.set('ex', c.g.ex.id);
+    c.deps.state.set('code', code);
+    c.deps.state.save();
   };
   const setSolutionShown = (on: boolean) => {
-    solutionShown = on;
-    ws.setSolutionShown(on);
+    c.solutionShown = on;
+    c.ws.setSolutionShown(on);
   };
   const check = (reveal: boolean) => {
-    window.clearTimeout(timer);
-    checker.run(reveal);
+    window.clearTimeout(c.timer);
+    c.checker.run(reveal);
   };
-  const draftOf = (x: Graded) => setOf(progress, x.setKey).drafts[x.ex.id] ?? x.ex.starter;
-
-  const ws = createWorkspace(work, {
-    check: () => check(true),
-    edited: () => {
-      delete document.body.dataset.graded; // the verdict shown is for the code before this edit
-      keep(withDraft(progress, g.setKey, g.ex.id, ws.code()));
-      if (state.values.code) saveUrl(''); // the link's code is no longer what is shown
-      window.clearTimeout(timer);
-      timer = window.setTimeout(() => check(false), AUTO_CHECK_MS);
-    },
-    hint: () => {
-      hintsShown = Math.min(g.ex.hints.length, hintsShown + 1);
-      ws.showHints(g.ex.hints.slice(0, hintsShown), g.ex.hints.length);
-    },
-    solution: () => {
-      if (!solutionShown) mine = ws.code();
-      ws.setCode(solutionShown && mine ? mine : g.ex.solution);
-      setSolutionShown(!solutionShown);
-      check(false);
-    },
-    reset: () => {
-      ws.setCode(g.ex.starter);
-      setSolutionShown(false);
-      keep(withDraft(progress, g.setKey, g.ex.id, null));
-      check(false);
-    },
-    share: () => void shareCode(g.ex.id, ws, saveUrl, () => disposed),
-  });
-  const results = createResults(side);
-  const checker = createChecker({
-    ctx,
-    grader,
-    results,
-    ws,
-    problems,
-    current: () => ({ g, solutionShown }),
-    attempted: (x, code, passed) => {
-      const next = withAttempt(progress, x.setKey, x.ex.id, code);
-      keep(passed ? withPassed(next, x.setKey, x.ex.id) : next);
-    },
-    shown,
-    store: storage(),
-  });
-  const controls = createSetControls(ctx.panel, page, {
-    loaded: (l) => void accept(l, true),
-    exportResults: () => download(RESULTS_FILE_NAME, `${JSON.stringify(buildResults(catalog.sets(), progress), null, 2)}\n`),
-  });
-  const list = createExerciseList(ctx.panel, (setKey, id) => {
-    const next = catalog.find(id, setKey);
-    if (!next) return;
-    g = next;
-    saveUrl('');
-    open(next, draftOf(next));
-  });
-
+  const draftOf = (x: Graded) => setOf(c.progress, x.setKey).drafts[x.ex.id] ?? x.ex.starter;
   const open = (next: Graded, code: ShaderPair) => {
-    g = next;
-    hintsShown = 0;
-    mine = null;
-    const pos = catalog.position(g);
-    ws.setExercise(g.ex, pos.index, pos.count, pos.title);
-    ws.showHints([], g.ex.hints.length);
+    c.g = next;
+    c.hintsShown = 0;
+    c.mine = null;
+    const pos = c.catalog.position(next);
+    c.ws.setExercise(next.ex, pos.index, pos.count, pos.title);
+    c.ws.showHints([], next.ex.hints.length);
     setSolutionShown(false);
-    ws.setCode(code);
-    list.render(catalog.sets(), progress, g);
+    c.ws.setCode(code);
+    c.list.render(c.catalog.sets(), c.progress, next);
     // code that was being checked when the page last stopped is shown, not run
-    if (!checker.held(g, code)) check(false);
+    if (!c.checker.held(next, code)) check(false);
   };
-
   /** A set loaded (URL, file, drop): shown in the list (and opened at its first exercise when `openIt`), or refused in words. */
-  const accept = (given: Loaded, openIt: boolean): boolean => {
-    if (disposed) return false;
-    const r = admitSet(given, grader, catalog);
+  const accept = async (given: Loaded, openIt: boolean): Promise<boolean> => {
+    if (c.disposed) return false;
+    const r = await admitSet(given, c.grader, c.catalog);
+    if (c.disposed) return false;
+    const { ctx, problems } = c.deps;
     if (!r.ok) {
-      controls.say(r.head, r.errors, true);
+      c.controls.say(r.head, r.errors, true);
       problems.push(`${r.head} ${r.errors[0]}${r.errors.length > 1 ? ` (and ${r.errors.length - 1} more, listed in the panel)` : ''}`);
       ctx.report(problems);
       return false;
     }
-    controls.say(r.said);
+    c.controls.say(r.said);
     if (!openIt) return true;
-    g = r.first;
+    c.g = r.first;
     saveUrl('');
     open(r.first, draftOf(r.first));
     return true;
   };
+  return { keep, saveUrl, setSolutionShown, check, draftOf, open, accept };
+}
+type Ops = ReturnType<typeof sessionOps>;
 
+/** The workspace's buttons and edits: check, hints, the solution and back, start over, share. */
+function workspaceActions(c: Core, ops: Ops): WorkspaceActions {
   return {
-    start: (linkCode: string) => startSession(linkCode, { ctx, state, problems, catalog, accept, open, draftOf, saveUrl, gone: () => disposed }),
+    check: () => ops.check(true),
+    edited: () => {
+      delete document.body.dataset.graded; // the verdict shown is for the code before this edit
+      ops.keep(withDraft(c.progress, c.g.setKey, c.g.ex.id, c.ws.code()));
+      if (c.deps.state.values.code) ops.saveUrl(''); // the link's code is no longer what is shown
+      window.clearTimeout(c.timer);
+      c.timer = window.setTimeout(() => ops.check(false), AUTO_CHECK_MS);
+    },
+    hint: () => {
+      c.hintsShown = Math.min(c.g.ex.hints.length, c.hintsShown + 1);
+      c.ws.showHints(c.g.ex.hints.slice(0, c.hintsShown), c.g.ex.hints.length);
+    },
+    solution: () => {
+      if (!c.solutionShown) c.mine = c.ws.code();
+      c.ws.setCode(c.solutionShown && c.mine ? c.mine : c.g.ex.solution);
+      ops.setSolutionShown(!c.solutionShown);
+      ops.check(false);
+    },
+    reset: () => {
+      c.ws.setCode(c.g.ex.starter);
+      ops.setSolutionShown(false);
+      ops.keep(withDraft(c.progress, c.g.setKey, c.g.ex.id, null));
+      ops.check(false);
+    },
+    share: () => void shareCode(c.g.ex.id, c.ws, ops.saveUrl, () => c.disposed),
+  };
+}
+
+/** The page's parts (workspace, results and checker, set controls, list), made and wired to the core. */
+function makeParts(c: Core, ops: Ops): void {
+  const { ctx, problems, page, work, side, shown } = c.deps;
+  c.ws = createWorkspace(work, workspaceActions(c, ops));
+  c.checker = createChecker({
+    ctx,
+    grader: c.grader,
+    results: createResults(side),
+    ws: c.ws,
+    problems,
+    current: () => ({ g: c.g, solutionShown: c.solutionShown }),
+    attempted: (x, code, passed) => {
+      const next = withAttempt(c.progress, x.setKey, x.ex.id, code);
+      ops.keep(passed ? withPassed(next, x.setKey, x.ex.id) : next);
+    },
+    shown,
+    store: storage(),
+  });
+  c.controls = createSetControls(ctx.panel, page, {
+    loaded: (l) => void ops.accept(l, true),
+    exportResults: () => download(RESULTS_FILE_NAME, `${JSON.stringify(buildResults(c.catalog.sets(), c.progress), null, 2)}\n`),
+  });
+  c.list = createExerciseList(ctx.panel, (setKey, id) => {
+    const next = c.catalog.find(id, setKey);
+    if (!next) return;
+    c.g = next;
+    ops.saveUrl('');
+    ops.open(next, ops.draftOf(next));
+  });
+}
+
+/** One student at one exercise of one set: the editors, the checks, hints, solution, sets, progress, export and sharing. */
+export function createSession(deps: SessionDeps) {
+  const catalog = createCatalog();
+  const loaded = loadProgress(storage(), BUILT_IN_KEY);
+  if (loaded.problem) deps.problems.push(loaded.problem);
+  // the parts are made by makeParts, right below, before anything uses them
+  const c = { deps, grader: new Grader(), catalog, g: catalog.first(), progress: loaded.progress, hintsShown: 0, solutionShown: false, mine: null, timer: 0, disposed: false } as Core;
+  const ops = sessionOps(c);
+  makeParts(c, ops);
+  const { ctx, state, problems } = deps;
+  return {
+    start: (linkCode: string) =>
+      startSession(linkCode, { ctx, state, problems, catalog, accept: ops.accept, open: ops.open, draftOf: ops.draftOf, saveUrl: ops.saveUrl, gone: () => c.disposed }),
     dispose() {
-      disposed = true;
-      window.clearTimeout(timer);
-      checker.dispose();
-      ws.destroy();
-      grader.dispose();
+      c.disposed = true;
+      window.clearTimeout(c.timer);
+      c.checker.dispose();
+      c.ws.destroy();
+      c.grader.dispose();
     },
   };
 }
