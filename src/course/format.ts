@@ -24,6 +24,20 @@ export interface ShaderPair {
   fragment: string;
 }
 
+/** The kinds of three's lights a view may put in the scene (for an exercise with `lights: true`). */
+export const LIGHT_TYPES = ['ambient', 'directional', 'point'] as const;
+export type LightType = (typeof LIGHT_TYPES)[number];
+
+/**
+ * One of three's lights, as three takes it: colour (linear RGB) and intensity (1 unless
+ * given). A directional light shines from `position` towards the origin (its target); a
+ * point light is at `position`, with three's `distance` (0: no cut-off) and `decay` (2).
+ */
+export type SceneLight =
+  | { type: 'ambient'; color: Triple; intensity?: number }
+  | { type: 'directional'; color: Triple; intensity?: number; position: Triple }
+  | { type: 'point'; color: Triple; intensity?: number; position: Triple; distance?: number; decay?: number };
+
 /** One picture the verdict is taken on. */
 export interface ExerciseView {
   label: string;
@@ -33,6 +47,8 @@ export interface ExerciseView {
   /** The object's scale per axis (a non-uniform one tells the inverse transpose from the model matrix). */
   scale?: Triple;
   uniforms: Readonly<Record<string, UniformValue>>;
+  /** three's lights in the scene of this view; only with the exercise's `lights: true`. */
+  sceneLights?: readonly SceneLight[];
 }
 
 export interface Mistake {
@@ -69,6 +85,8 @@ export interface Exercise {
   doubleSided?: boolean;
   /** The geometry's `color` attribute is declared for the shaders (three's vertexColors). */
   vertexColors?: boolean;
+  /** The ShaderMaterial has three's `lights: true`: three fills its light uniforms from each view's `sceneLights`. */
+  lights?: boolean;
   starter: ShaderPair;
   solution: ShaderPair;
   views: readonly ExerciseView[];

@@ -1,11 +1,11 @@
-import { AmbientLight, DoubleSide, FrontSide, Mesh, Scene, ShaderMaterial, Vector3, WebGLRenderer, WebGLRenderTarget, type BufferGeometry, type Material, type Texture } from 'three';
+import { AmbientLight, DoubleSide, FrontSide, Mesh, Scene, ShaderMaterial, UniformsLib, UniformsUtils, Vector3, WebGLRenderer, WebGLRenderTarget, type BufferGeometry, type Material, type Texture } from 'three';
 import { PatternMaterial, PhongModelMaterial, TextureMaterial, type PatternOptions, type PhongModelOptions, type TextureMaterialOptions } from '../index';
 import type { EditorDiagnostic } from '../lab/core/codeEditor';
 import { parseShaderLog, watchShaderErrors, withLineNumbers, type ShaderFailure } from '../lab/core/glslErrors';
 import type { Picture } from './compare';
 import type { Exercise, ExerciseView, ShaderPair, TextureName, UniformValue } from './format';
 import { resolveTarget, type ResolvedTarget } from './resolve';
-import { createCamera, createGeometry, createTextures } from './scene';
+import { createCamera, createGeometry, createLights, createTextures } from './scene';
 import { placeSyntaxErrors } from './syntaxLines';
 import { GUARD_CHECK_UNIFORM, guardStage, guardVerdict, readGuardPicture, type GuardReading } from './guard';
 
@@ -98,7 +98,9 @@ export class Grader {
    */
   shaderPictures(ex: Exercise, code: ShaderPair, { guard = true }: { guard?: boolean } = {}): ShaderResult {
     // three keeps the uniforms object a program was built with: one object, its values set per view
-    const uniforms = this.uniformsOf(ex.views[0]);
+    // with `lights`, three fills its own light uniforms (lights_pars_begin) from the view's scene lights
+    const lightUniforms: Record<string, { value: unknown }> = ex.lights ? UniformsUtils.clone(UniformsLib.lights) : {};
+    const uniforms: Record<string, { value: unknown }> = { ...lightUniforms, ...this.uniformsOf(ex.views[0]) };
     const check = { value: false };
     if (guard) uniforms[GUARD_CHECK_UNIFORM] = check;
     const stage = (text: string, s: 'vertex' | 'fragment') =>
@@ -109,6 +111,7 @@ export class Grader {
       uniforms,
       side: ex.doubleSided ? DoubleSide : FrontSide,
       vertexColors: ex.vertexColors === true,
+      lights: ex.lights === true,
     });
     let failure: ShaderFailure | null = null;
     const stop = watchShaderErrors(this.renderer, (f) => (failure ??= f));
@@ -179,6 +182,7 @@ export class Grader {
     if (view.rotation) mesh.rotation.set(...view.rotation);
     if (view.scale) mesh.scale.set(...view.scale);
     scene.add(mesh);
+    for (const light of createLights(view.sceneLights)) scene.add(light);
     if (ambientLight) {
       const ambient = new AmbientLight(0xffffff, 1);
       ambient.color.setRGB(...ambientLight);

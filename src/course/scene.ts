@@ -1,6 +1,6 @@
-import { BoxGeometry, BufferAttribute, Color, PerspectiveCamera, PlaneGeometry, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Texture } from 'three';
+import { AmbientLight, BoxGeometry, BufferAttribute, Color, DirectionalLight, PerspectiveCamera, PlaneGeometry, PointLight, SphereGeometry, TorusKnotGeometry, type BufferGeometry, type Light, type Texture } from 'three';
 import { checkerboardTexture, uvGridTexture } from '../index';
-import type { ExerciseView, GeometryName, TextureName } from './format';
+import type { ExerciseView, GeometryName, SceneLight, TextureName } from './format';
 
 // The exercises' probes. The knot and the bowl have few segments on purpose: a normal that
 // is not renormalised after interpolation shows between them.
@@ -46,6 +46,19 @@ export function createCamera(view: ExerciseView): PerspectiveCamera {
   camera.lookAt(0, 0, 0);
   camera.updateMatrixWorld();
   return camera;
+}
+
+/** A view's `sceneLights` as three's lights (a directional light's target is the origin, three's default). */
+export function createLights(lights: readonly SceneLight[] = []): Light[] {
+  return lights.map((l) => {
+    const color = new Color().setRGB(...l.color);
+    const intensity = l.intensity ?? 1;
+    if (l.type === 'ambient') return new AmbientLight(color, intensity);
+    const light = l.type === 'directional' ? new DirectionalLight(color, intensity) : new PointLight(color, intensity, l.distance ?? 0, l.decay ?? 2);
+    light.position.set(...l.position);
+    light.updateMatrixWorld();
+    return light;
+  });
 }
 
 /** The textures exercises name, made once per page. */

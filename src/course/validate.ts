@@ -1,4 +1,4 @@
-import { GEOMETRIES, SET_FORMAT, TEXTURES, type Exercise, type ExerciseSet, type ExerciseView, type Mistake, type Rules, type ShaderPair, type UniformValue } from './format';
+import { GEOMETRIES, LIGHT_TYPES, SET_FORMAT, TEXTURES, type Exercise, type SceneLight, type ExerciseSet, type ExerciseView, type Mistake, type Rules, type ShaderPair, type UniformValue } from './format';
 import { code, fail, FieldError, has, id, list, object, oneOf, own, shown, text, triple, type Obj } from './fields';
 import { targetSpec } from './validateTarget';
 
@@ -37,11 +37,42 @@ function uniforms(v: unknown, path: string): Record<string, UniformValue> {
   return out;
 }
 
+const LIGHT_FIELDS = { ambient: ['type', 'color', 'intensity'], directional: ['type', 'color', 'intensity', 'position'], point: ['type', 'color', 'intensity', 'position', 'distance', 'decay'] } as const;
+
+function nonNegative(o: Obj, k: string, path: string): number | undefined {
+  if (!has(o, k)) return undefined;
+  const x = own(o, k);
+  if (typeof x !== 'number' || !Number.isFinite(x) || x < 0) fail(`${path}.${k}`, x, 'a number ≥ 0');
+  return x as number;
+}
+
+/** One of three's lights (format.ts SceneLight), its fields those of its type. */
+function sceneLight(v: unknown, path: string): SceneLight {
+  const type = oneOf(own(object(v, path, ['type', 'color', 'intensity', 'position', 'distance', 'decay'], ['type']), 'type'), `${path}.type`, LIGHT_TYPES);
+  const o = object(v, path, LIGHT_FIELDS[type], type === 'ambient' ? ['type', 'color'] : ['type', 'color', 'position']);
+  const color = triple(own(o, 'color'), `${path}.color`);
+  const intensity = nonNegative(o, 'intensity', path);
+  const base = intensity === undefined ? { color } : { color, intensity };
+  if (type === 'ambient') return { type, ...base };
+  const position = triple(own(o, 'position'), `${path}.position`);
+  if (type === 'directional') {
+    if (Math.hypot(...position) === 0) throw new FieldError(`${path}.position: got [0, 0, 0]; a directional light shines from its position towards the origin, so it must be away from it`);
+    return { type, ...base, position };
+  }
+  const light: SceneLight = { type, ...base, position };
+  const distance = nonNegative(o, 'distance', path);
+  const decay = nonNegative(o, 'decay', path);
+  if (distance !== undefined) light.distance = distance;
+  if (decay !== undefined) light.decay = decay;
+  return light;
+}
+
 function view(v: unknown, path: string): ExerciseView {
-  const o = object(v, path, ['label', 'camera', 'rotation', 'scale', 'uniforms'], ['label', 'camera', 'uniforms']);
+  const o = object(v, path, ['label', 'camera', 'rotation', 'scale', 'uniforms', 'sceneLights'], ['label', 'camera', 'uniforms']);
   const out: ExerciseView = { label: text(own(o, 'label'), `${path}.label`, 120), camera: triple(own(o, 'camera'), `${path}.camera`), uniforms: uniforms(own(o, 'uniforms'), `${path}.uniforms`) };
   if (has(o, 'rotation')) out.rotation = triple(own(o, 'rotation'), `${path}.rotation`);
   if (has(o, 'scale')) out.scale = triple(own(o, 'scale'), `${path}.scale`);
+  if (has(o, 'sceneLights')) out.sceneLights = list(own(o, 'sceneLights'), `${path}.sceneLights`, 0, sceneLight);
   if (Math.hypot(...out.camera) < 0.2) throw new FieldError(`${path}.camera: got ${shown(out.camera)}; the camera looks at the origin from at least 0.2 away`);
   return out;
 }
@@ -67,7 +98,7 @@ function rules(v: unknown, path: string): Rules {
 }
 
 
-const EXERCISE_FIELDS = ['id', 'title', 'statement', 'section', 'geometry', 'doubleSided', 'vertexColors', 'starter', 'solution', 'views', 'hints', 'mistakes', 'target', 'rules'] as const;
+const EXERCISE_FIELDS = ['id', 'title', 'statement', 'section', 'geometry', 'doubleSided', 'vertexColors', 'lights', 'starter', 'solution', 'views', 'hints', 'mistakes', 'target', 'rules'] as const;
 const EXERCISE_REQUIRED = ['id', 'title', 'statement', 'geometry', 'starter', 'solution', 'views'] as const;
 
 function flag(o: Obj, k: string, path: string): boolean | undefined {
@@ -97,6 +128,10 @@ export function validateExercise(v: unknown, path: string): Exercise {
   const vertexColors = flag(o, 'vertexColors', path);
   if (doubleSided !== undefined) ex.doubleSided = doubleSided;
   if (vertexColors !== undefined) ex.vertexColors = vertexColors;
+  const lights = flag(o, 'lights', path);
+  if (lights !== undefined) ex.lights = lights;
+  const unlit = views.findIndex((w) => w.sceneLights?.length);
+  if (!lights && unlit >= 0) throw new FieldError(`${path}.views[${unlit}].sceneLights: three's lights reach the shaders only with "lights": true on the exercise`);
   if (has(o, 'target')) ex.target = targetSpec(own(o, 'target'), `${path}.target`, views);
   if (has(o, 'rules')) ex.rules = rules(own(o, 'rules'), `${path}.rules`);
   uniqueIds(ex.mistakes.map((m) => m.id), `${path}.mistakes`, 'mistake');

@@ -4,8 +4,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
 import type { DrawResult, FileExercise, Shaders } from './page/scenes/exerciseFiles';
 
-// The course's extra exercise files (src/course/sets/extra/NN-id.json, and pending/ for those
-// that need a grader feature not there yet: three's lights), each drawn in headless
+// The course's extra exercise files (src/course/sets/extra/NN-id.json), each drawn in headless
 // Chromium with three's ShaderMaterial as the Exercises page draws it: the starter, the solution
 // and every mistake compile; the solution draws a picture (not one flat colour) and is told apart
 // from the starter and from every mistake by more than 8/255 at the 99th percentile in at least
@@ -30,19 +29,16 @@ interface ExerciseFile extends FileExercise {
   rules?: { forbid: { token: string; message: string }[] };
 }
 
-const PENDING = join(DIR, 'pending');
 const jsonIn = (dir: string) =>
   readdirSync(dir)
     .filter((f) => f.endsWith('.json'))
     .sort();
 const files = jsonIn(DIR);
-const read = (dir: string, f: string, pending: boolean) => ({ file: f, pending, ex: JSON.parse(readFileSync(join(dir, f), 'utf8')) as ExerciseFile });
-const exercises = [...files.map((f) => read(DIR, f, false)), ...jsonIn(PENDING).map((f) => read(PENDING, f, true))];
+const exercises = files.map((f) => ({ file: f, ex: JSON.parse(readFileSync(join(DIR, f), 'utf8')) as ExerciseFile }));
 
-// The fields of the set format (docs/exercises.md); a pending file may also use the ones it waits for.
-const EXERCISE_FIELDS = ['id', 'title', 'statement', 'section', 'geometry', 'doubleSided', 'vertexColors', 'starter', 'solution', 'views', 'hints', 'mistakes', 'target', 'rules'];
-const VIEW_FIELDS = ['label', 'camera', 'rotation', 'scale', 'uniforms'];
-const PENDING_FIELDS = { exercise: ['lights'], view: ['sceneLights'] };
+// The fields of the set format (docs/exercises.md).
+const EXERCISE_FIELDS = ['id', 'title', 'statement', 'section', 'geometry', 'doubleSided', 'vertexColors', 'lights', 'starter', 'solution', 'views', 'hints', 'mistakes', 'target', 'rules'];
+const VIEW_FIELDS = ['label', 'camera', 'rotation', 'scale', 'uniforms', 'sceneLights'];
 
 /** Per pixel, the largest channel difference (alpha included) where either picture covers it; the 99th percentile (nearest rank). */
 function p99(a: Pixels, b: Pixels): number {
@@ -68,22 +64,21 @@ function colours(p: Pixels): { covered: number; distinct: number } {
   return { covered, distinct: seen.size };
 }
 
-/** A forbidden token in code: a whole word, outside comments. */
+/** A forbidden token in code: a whole word (or "?", the ternary, as itself), outside comments. */
 const uses = (code: Shaders, token: string) => {
   const text = `${code.vertex}\n${code.fragment}`.replace(/\/\*[\s\S]*?\*\//g, ' ').replace(/\/\/[^\n]*/g, '');
-  return new RegExp(`\\b${token}\\b`).test(text);
+  return token === '?' ? text.includes('?') : new RegExp(`\\b${token}\\b`).test(text);
 };
 
 describe('the extra exercise files: their form', () => {
   it('are numbered in order, one exercise each, named by its id', () => {
     expect(files.length).toBeGreaterThanOrEqual(15);
     files.forEach((f, i) => expect(f).toBe(`${String(i + 1).padStart(2, '0')}-${exercises[i].ex.id}.json`));
-    for (const e of exercises.filter((x) => x.pending)) expect(e.file).toBe(`${e.ex.id}.json`);
     expect(new Set(exercises.map((e) => e.ex.id)).size).toBe(exercises.length);
   });
 
-  it.each(exercises.map((e) => [e.ex.id, e.ex, e.pending] as const))('%s has every field, ≥ 2 views that differ, ≥ 3 mistakes with messages', (_id, ex, pending) => {
-    const allowed = { exercise: [...EXERCISE_FIELDS, ...(pending ? PENDING_FIELDS.exercise : [])], view: [...VIEW_FIELDS, ...(pending ? PENDING_FIELDS.view : [])] };
+  it.each(exercises.map((e) => [e.ex.id, e.ex] as const))('%s has every field, ≥ 2 views that differ, ≥ 3 mistakes with messages', (_id, ex) => {
+    const allowed = { exercise: EXERCISE_FIELDS, view: VIEW_FIELDS };
     for (const k of Object.keys(ex)) expect(allowed.exercise, `field ${k}`).toContain(k);
     for (const v of ex.views) {
       for (const k of Object.keys(v)) expect(allowed.view, `${v.label}: field ${k}`).toContain(k);

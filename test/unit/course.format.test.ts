@@ -173,7 +173,7 @@ describe('the JSON Schema file', () => {
     expect(schema.$defs.texture.enum).toEqual([...TEXTURES]);
     // each field the schema allows is accepted by the validator (and an extra one is not)
     const base = clone().exercises[0];
-    for (const key of Object.keys(ex.properties)) expect(key in base || ['section', 'doubleSided', 'vertexColors', 'hints', 'mistakes', 'target', 'rules'].includes(key), key).toBe(true);
+    for (const key of Object.keys(ex.properties)) expect(key in base || ['section', 'doubleSided', 'vertexColors', 'lights', 'hints', 'mistakes', 'target', 'rules'].includes(key), key).toBe(true);
     for (const key of ex.required) {
       const s = clone();
       delete s.exercises[0][key];
