@@ -41,7 +41,8 @@ export function grade(grader: Grader, g: Graded, submitted: ShaderPair): Outcome
   const diffs = r.pictures.map((p, i) => compare(p, targets.pictures[i]));
   const rules = brokenRules(ex.rules, code);
   const looksRight = diffs.every((d) => d.p99 <= PASS_P99);
-  const mistakes = looksRight
+  // the mistakes are drawn only when they can be named: a wrong picture, or a right one that breaks a rule
+  const mistakes = looksRight && !rules.length
     ? []
     : ex.mistakes.flatMap((m) => {
         const known = grader.knownPictures(g, `mistake:${m.id}`, m.code);

@@ -55,11 +55,16 @@ export function judge(input: VerdictInput): Verdict {
   if (looksRight && !rules.length) {
     return { pass: true, views, diagnosis: [], warnings, summary: `p99 ${p99}/255 ≤ ${PASS_P99}/255 in all ${views.length} views · worst pixel ${max}/255` };
   }
-  if (looksRight) return { pass: false, views, diagnosis: rules, warnings, summary: `The pictures match (p99 ${p99}/255), but the code breaks the exercise's rules` };
-  const summary = `p99 ${p99}/255, pass needs ≤ ${PASS_P99}/255 in every view · worst pixel ${max}/255`;
   // The closest known mistake: by its worst view, then by its mean error (renders of two mistakes can tie on p99).
   const matches = input.mistakes.filter((m) => worst(m.diffs) <= MISTAKE_P99).sort((a, b) => worst(a.diffs) - worst(b.diffs) || meanOf(a.diffs) - meanOf(b.diffs));
-  if (matches.length) return { pass: false, views, summary, warnings, diagnosis: [...rules, matches[0].message], mistake: matches[0].id };
+  const named = (m: (typeof matches)[number]) => ({ diagnosis: [...rules, ...(rules.includes(m.message) ? [] : [m.message])], mistake: m.id });
+  if (looksRight) {
+    // right pictures with a forbidden word: a known mistake drawing the same (the solution written with an if) is named too
+    const summary = `The pictures match (p99 ${p99}/255), but the code breaks the exercise's rules`;
+    return matches.length ? { pass: false, views, warnings, summary, ...named(matches[0]) } : { pass: false, views, diagnosis: rules, warnings, summary };
+  }
+  const summary = `p99 ${p99}/255, pass needs ≤ ${PASS_P99}/255 in every view · worst pixel ${max}/255`;
+  if (matches.length) return { pass: false, views, summary, warnings, ...named(matches[0]) };
   return { pass: false, views, summary, warnings, diagnosis: [...rules, ...patternRemarks(input, views)] };
 }
 
