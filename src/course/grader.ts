@@ -9,6 +9,33 @@ import { createCamera, createGeometry, createLights, createTextures } from './sc
 import { placeSyntaxErrors } from './syntaxLines';
 import { GUARD_CHECK_UNIFORM, guardStage, guardVerdict, readGuardPicture, type GuardReading } from './guard';
 
+/** Work done in steps: a generator that yields where a caller may pause (one task a step), and returns the result. */
+export type Steps<T> = Generator<void, T, void>;
+
+/** Runs steps to the end at once (the CLI's check, tests). */
+export function finish<T>(steps: Steps<T>): T {
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+  }
+}
+
+/**
+ * Runs steps a task each, so that the page answers between them; null, with the steps closed
+ * (their finally blocks run: materials disposed), once `stale()` says the result is no longer wanted.
+ */
+export async function paced<T>(steps: Steps<T>, stale: () => boolean, pause = () => new Promise<void>((r) => setTimeout(r, 0))): Promise<T | null> {
+  for (;;) {
+    const r = steps.next();
+    if (r.done) return r.value;
+    await pause();
+    if (stale()) {
+      steps.return(undefined as never);
+      return null;
+    }
+  }
+}
+
 /** Grading renders this many pixels a side per view: small, as CPU rasterisers are slow. */
 export const GRADE_SIZE = 128;
 
@@ -65,11 +92,16 @@ export class Grader {
 
   /** The target pictures, one per view; a compile failure when the target is the solution and it does not compile. */
   targetPictures(g: Graded): ShaderResult {
+    return finish(this.targetSteps(g));
+  }
+
+  /** targetPictures in steps: it yields between draws, so that a caller can let the page answer (paced()). */
+  *targetSteps(g: Graded): Steps<ShaderResult> {
     const key = `${g.setKey}/${g.ex.id}/target`;
     let r = this.cache.get(key);
     if (!r) {
       const spec = g.ex.target;
-      if (!spec) r = this.shaderPictures(g.ex, g.ex.solution);
+      if (!spec) r = yield* this.shaderSteps(g.ex, g.ex.solution);
       else {
         const targets = g.ex.views.map((v) => resolveTarget(spec, v));
         const materials = targets.map((t) => this.targetMaterial(t));
@@ -83,9 +115,13 @@ export class Grader {
 
   /** Known code's pictures (a mistake's, the solution's: it never changes, so it is drawn once). */
   knownPictures(g: Graded, name: string, code: ShaderPair): ShaderResult {
+    return finish(this.knownSteps(g, name, code));
+  }
+
+  *knownSteps(g: Graded, name: string, code: ShaderPair): Steps<ShaderResult> {
     const key = `${g.setKey}/${g.ex.id}/${name}`;
     let r = this.cache.get(key);
-    if (!r) this.cache.set(key, (r = this.shaderPictures(g.ex, code)));
+    if (!r) this.cache.set(key, (r = yield* this.shaderSteps(g.ex, code)));
     return r;
   }
 
@@ -96,7 +132,12 @@ export class Grader {
    * run too long at GRADE_SIZE, that is the result, in words, and nothing more is drawn.
    * `guard: false` draws the code as written (the guard's own test compares the two).
    */
-  shaderPictures(ex: Exercise, code: ShaderPair, { guard = true }: { guard?: boolean } = {}): ShaderResult {
+  shaderPictures(ex: Exercise, code: ShaderPair, options: { guard?: boolean } = {}): ShaderResult {
+    return finish(this.shaderSteps(ex, code, options));
+  }
+
+  /** shaderPictures in steps: a yield after each draw but the last (the first draw compiles). */
+  *shaderSteps(ex: Exercise, code: ShaderPair, { guard = true }: { guard?: boolean } = {}): Steps<ShaderResult> {
     // three keeps the uniforms object a program was built with: one object, its values set per view
     // with `lights`, three fills its own light uniforms (lights_pars_begin) from the view's scene lights
     const lightUniforms: Record<string, { value: unknown }> = ex.lights ? UniformsUtils.clone(UniformsLib.lights) : {};
@@ -125,6 +166,7 @@ export class Grader {
     try {
       const pictures: Picture[] = [];
       for (const view of ex.views) {
+        if (pictures.length) yield;
         for (const [k, u] of Object.entries(this.uniformsOf(view))) uniforms[k].value = u.value;
         if (guard) {
           check.value = true;
@@ -132,6 +174,7 @@ export class Grader {
           check.value = false;
           const tooLong = failed() ?? guardResult(reading, view.label);
           if (tooLong) return tooLong;
+          yield;
         }
         pictures.push(this.draw(ex, view, material));
         const f = failed();

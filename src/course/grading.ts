@@ -1,9 +1,9 @@
 import { compare, distinctColours, type Difference, type Picture } from './compare';
 import type { ShaderPair } from './format';
-import type { CompileFailure, Graded, Grader } from './grader';
+import { finish, type CompileFailure, type Graded, type Grader, type Steps } from './grader';
 import { guardStudentCode } from './guardHook';
 import { brokenRules, unsetUniforms } from './source';
-import { judge, PASS_P99, type Verdict } from './verdict';
+import { judge, PASS_P99, type Verdict, type VerdictInput } from './verdict';
 
 export type Outcome =
   | { kind: 'error'; failure: CompileFailure; warnings: string[] }
@@ -15,8 +15,13 @@ export type Outcome =
 const flatPictures = (pictures: Picture[]) => pictures.every((p) => distinctColours(p, 2) <= 1);
 
 /** The target's pictures, or why the set's exercise cannot be graded (its solution does not compile). */
-export function targetOf(grader: Grader, g: Graded): { ok: true; pictures: Picture[] } | { ok: false; message: string } {
-  const t = grader.targetPictures(g);
+export type Target = { ok: true; pictures: Picture[] } | { ok: false; message: string };
+export function targetOf(grader: Grader, g: Graded): Target {
+  return finish(targetSteps(grader, g));
+}
+
+export function* targetSteps(grader: Grader, g: Graded): Steps<Target> {
+  const t = yield* grader.targetSteps(g);
   if (t.ok) return t;
   if ('tooLong' in t) return { ok: false, message: `exercise ${g.ex.id}: its solution cannot be the target: ${t.tooLong}` };
   const d = t.failure.diagnostics[0];
@@ -29,25 +34,32 @@ export function targetOf(grader: Grader, g: Graded): { ok: true; pictures: Pictu
  * the verdict can name the mistake it is.
  */
 export function grade(grader: Grader, g: Graded, submitted: ShaderPair): Outcome {
+  return finish(gradeSteps(grader, g, submitted));
+}
+
+/** grade in steps (paced() runs them a task each on the page). */
+export function* gradeSteps(grader: Grader, g: Graded, submitted: ShaderPair): Steps<Outcome> {
   const guarded = guardStudentCode(submitted);
   if (!guarded.ok) return { kind: 'refused', message: guarded.message };
   const code = guarded.code;
   const { ex } = g;
   const warnings = unsetUniforms(code, ex.views);
-  const r = grader.shaderPictures(ex, code);
+  const r = yield* grader.shaderSteps(ex, code);
   if (!r.ok) return 'tooLong' in r ? { kind: 'refused', message: r.tooLong } : { kind: 'error', failure: r.failure, warnings };
-  const targets = targetOf(grader, g);
+  yield;
+  const targets = yield* targetSteps(grader, g);
   if (!targets.ok) return { kind: 'refused', message: targets.message };
   const diffs = r.pictures.map((p, i) => compare(p, targets.pictures[i]));
   const rules = brokenRules(ex.rules, code);
   const looksRight = diffs.every((d) => d.p99 <= PASS_P99);
   // the mistakes are drawn only when they can be named: a wrong picture, or a right one that breaks a rule
-  const mistakes = looksRight && !rules.length
-    ? []
-    : ex.mistakes.flatMap((m) => {
-        const known = grader.knownPictures(g, `mistake:${m.id}`, m.code);
-        return known.ok ? [{ id: m.id, message: m.message, diffs: r.pictures.map((p, i) => compare(p, known.pictures[i])) }] : [];
-      });
+  const mistakes: VerdictInput['mistakes'][number][] = [];
+  if (!looksRight || rules.length)
+    for (const m of ex.mistakes) {
+      yield;
+      const known = yield* grader.knownSteps(g, `mistake:${m.id}`, m.code);
+      if (known.ok) mistakes.push({ id: m.id, message: m.message, diffs: r.pictures.map((p, i) => compare(p, known.pictures[i])) });
+    }
   const verdict = judge({ labels: ex.views.map((v) => v.label), target: diffs, mistakes, flat: flatPictures(r.pictures) && !flatPictures(targets.pictures), rules, warnings });
   return { kind: 'verdict', verdict, pictures: r.pictures, diffs };
 }

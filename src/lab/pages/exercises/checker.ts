@@ -1,6 +1,7 @@
 import type { PageContext } from '../../core/page';
 import type { Graded, Grader } from '../../../course/grader';
-import { grade, targetOf } from '../../../course/grading';
+import { gradeSteps, targetSteps, type Outcome } from '../../../course/grading';
+import { paced } from '../../../course/grader';
 import type { Results } from './resultsView';
 import type { Workspace } from './workspace';
 import type { ShaderPair } from '../../../course/format';
@@ -8,6 +9,8 @@ import { inFlight, type MarkStore } from '../../../course/guard/inFlight';
 
 /** The prefix of the "being checked" marks in localStorage (src/course/guard/inFlight.ts). */
 export const IN_FLIGHT_PREFIX = 'shading-lab.exercises';
+/** The performance mark at the start of each check's task. */
+export const CHECK_MARK = 'shading-lab:exercises-check';
 const flightKey = (g: Graded) => `${g.setKey}/${g.ex.id}`;
 const flightCode = (code: ShaderPair) => `${code.vertex}\n//--- fragment ---\n${code.fragment}`;
 
@@ -40,8 +43,10 @@ export interface Checker {
 }
 
 /**
- * Checks the editors' code: "Checking…" first, then (next task, as grading draws every view
- * synchronously) the verdict or the compile errors. document.body.dataset.graded says
+ * Checks the editors' code: "Checking…" first, then the grading a step a task (each draw its
+ * own, so that the page answers meanwhile: src/course/grader.ts paced()), then the verdict or
+ * the compile errors. A newer check makes an older one stop at its next step; one runs at a
+ * time (the grader's renderer has one shader-error hook). document.body.dataset.graded says
  * '<exercise>:pass|fail|error' once a verdict is shown, and is cleared while one is pending.
  */
 export function createChecker(d: CheckerDeps): Checker {
@@ -50,17 +55,10 @@ export function createChecker(d: CheckerDeps): Checker {
   let token = 0;
   let shownTargets = '';
   let disposed = false;
+  let running: Promise<void> = Promise.resolve();
 
-  const verdictFor = (g: Graded, solutionShown: boolean, reveal: boolean): string => {
+  const show = (g: Graded, solutionShown: boolean, reveal: boolean, code: ShaderPair, outcome: Outcome): string => {
     const { ex } = g;
-    const key = `${g.setKey}/${ex.id}`;
-    if (shownTargets !== key) {
-      const t = targetOf(d.grader, g);
-      d.results.setExercise(ex, t.ok ? t.pictures : null);
-      shownTargets = key;
-    }
-    const code = d.ws.code();
-    const outcome = grade(d.grader, g, code);
     const starter = code.vertex === ex.starter.vertex && code.fragment === ex.starter.fragment;
     const copied = solutionShown && code.vertex === ex.solution.vertex && code.fragment === ex.solution.fragment;
     if (outcome.kind === 'refused') {
@@ -83,23 +81,42 @@ export function createChecker(d: CheckerDeps): Checker {
     return outcome.verdict.pass ? 'pass' : 'fail';
   };
 
+  /** One check, its steps paced; it stops (nothing shown) once a newer check or the page's end makes it stale. */
+  const check = async (mine: number, reveal: boolean) => {
+    const stale = () => disposed || mine !== token;
+    if (stale()) return;
+    const { g, solutionShown } = d.current();
+    const code = d.ws.code();
+    const key = flightKey(g);
+    performance.mark(CHECK_MARK); // where a check's task starts, for the page's timings (tests, bench)
+    // marked while it runs: if the page dies in the check, the next load holds this code back
+    flight.begin(key, flightCode(code));
+    try {
+      const exKey = `${g.setKey}/${g.ex.id}`;
+      if (shownTargets !== exKey) {
+        const t = await paced(targetSteps(d.grader, g), stale);
+        if (t === null) return;
+        d.results.setExercise(g.ex, t.ok ? t.pictures : null);
+        shownTargets = exKey;
+      }
+      const outcome = await paced(gradeSteps(d.grader, g, code), stale);
+      if (outcome === null) return;
+      document.body.dataset.graded = `${g.ex.id}:${show(g, solutionShown, reveal, code, outcome)}`;
+      d.shown();
+    } finally {
+      flight.end(key); // checks run one at a time: a newer one marks its code after this ends
+    }
+  };
+
   const run = (reveal: boolean) => {
     delete document.body.dataset.graded;
     d.results.checking();
     const mine = ++token;
-    // Let the page paint "Checking…" first.
-    window.setTimeout(() => {
-      if (disposed || mine !== token) return;
-      const { g, solutionShown } = d.current();
-      // marked while it runs: if the page dies in the check, the next load holds this code back
-      flight.begin(flightKey(g), flightCode(d.ws.code()));
-      try {
-        document.body.dataset.graded = `${g.ex.id}:${verdictFor(g, solutionShown, reveal)}`;
-      } finally {
-        flight.end(flightKey(g));
-      }
-      d.shown();
-    }, 0);
+    // after the check before it has stopped; and let the page paint "Checking…" first
+    const before = running;
+    running = before.then(() => new Promise<void>((r) => window.setTimeout(r, 0))).then(() => check(mine, reveal)).catch((e: unknown) => {
+      if (!disposed) d.ctx.report([...d.problems, `The check failed: ${(e as Error).message}`]);
+    });
   };
 
   return {
