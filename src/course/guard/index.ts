@@ -25,8 +25,9 @@
  * each view drawn 32×32 with slGuardCheck on before its GRADE_SIZE draw, what guardVerdict
  * says (or a full draw estimated too long) being the result in words; guardHook.ts refuses
  * what the guard cannot bound or what is too long, before anything compiles; the page's
- * checker (src/lab/pages/exercises/checker.ts) marks each check with inFlight and holds code
- * whose mark survived the page. Figures: test/browser/guard.exercises.test.ts.
+ * checker (src/lab/pages/exercises/checker.ts) runs the grading's steps a task each (a
+ * compile or a draw a task: Grader.shaderSteps, paced()), marks each check with inFlight and
+ * holds code whose mark survived the page. Figures: test/browser/guard.exercises.test.ts.
  * Measured figures and why a single small check draw and not tiles: see guardShader.ts
  * and src/lab/pages/editor/guardCheck.ts.
  */

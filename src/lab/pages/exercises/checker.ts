@@ -42,6 +42,31 @@ export interface Checker {
   dispose(): void;
 }
 
+/** Shows a check's outcome (verdict, compile errors, refusal), keeps the attempt; says pass, fail or error. */
+function showOutcome(d: CheckerDeps, g: Graded, solutionShown: boolean, reveal: boolean, code: ShaderPair, outcome: Outcome): string {
+  const { ex } = g;
+  const starter = code.vertex === ex.starter.vertex && code.fragment === ex.starter.fragment;
+  const copied = solutionShown && code.vertex === ex.solution.vertex && code.fragment === ex.solution.fragment;
+  if (outcome.kind === 'refused') {
+    d.results.showRefused(outcome.message);
+    d.ctx.report([...d.problems, outcome.message]);
+    return 'error';
+  }
+  if (outcome.kind === 'error') {
+    d.ws.showDiagnostics(outcome.failure, reveal);
+    d.results.showCompileError(outcome.failure, outcome.warnings);
+    d.ctx.report([...d.problems, `${ex.title}: the ${outcome.failure.stage} shader does not compile — ${outcome.failure.diagnostics[0]?.message ?? outcome.failure.log}`]);
+    if (!starter && !copied) d.attempted(g, code, false);
+    return 'error';
+  }
+  d.ws.showDiagnostics(null, false);
+  d.results.showVerdict(outcome.verdict, outcome.pictures, outcome.diffs);
+  d.results.note(copied ? 'This is the solution you were shown: it is not marked as done until you write it yourself.' : '');
+  if (!starter && !copied) d.attempted(g, code, outcome.verdict.pass);
+  d.ctx.report([...d.problems]);
+  return outcome.verdict.pass ? 'pass' : 'fail';
+}
+
 /**
  * Checks the editors' code: "Checking…" first, then the grading a step a task (each draw its
  * own, so that the page answers meanwhile: src/course/grader.ts paced()), then the verdict or
@@ -56,30 +81,6 @@ export function createChecker(d: CheckerDeps): Checker {
   let shownTargets = '';
   let disposed = false;
   let running: Promise<void> = Promise.resolve();
-
-  const show = (g: Graded, solutionShown: boolean, reveal: boolean, code: ShaderPair, outcome: Outcome): string => {
-    const { ex } = g;
-    const starter = code.vertex === ex.starter.vertex && code.fragment === ex.starter.fragment;
-    const copied = solutionShown && code.vertex === ex.solution.vertex && code.fragment === ex.solution.fragment;
-    if (outcome.kind === 'refused') {
-      d.results.showRefused(outcome.message);
-      d.ctx.report([...d.problems, outcome.message]);
-      return 'error';
-    }
-    if (outcome.kind === 'error') {
-      d.ws.showDiagnostics(outcome.failure, reveal);
-      d.results.showCompileError(outcome.failure, outcome.warnings);
-      d.ctx.report([...d.problems, `${ex.title}: the ${outcome.failure.stage} shader does not compile — ${outcome.failure.diagnostics[0]?.message ?? outcome.failure.log}`]);
-      if (!starter && !copied) d.attempted(g, code, false);
-      return 'error';
-    }
-    d.ws.showDiagnostics(null, false);
-    d.results.showVerdict(outcome.verdict, outcome.pictures, outcome.diffs);
-    d.results.note(copied ? 'This is the solution you were shown: it is not marked as done until you write it yourself.' : '');
-    if (!starter && !copied) d.attempted(g, code, outcome.verdict.pass);
-    d.ctx.report([...d.problems]);
-    return outcome.verdict.pass ? 'pass' : 'fail';
-  };
 
   /** One check, its steps paced; it stops (nothing shown) once a newer check or the page's end makes it stale. */
   const check = async (mine: number, reveal: boolean) => {
@@ -101,7 +102,7 @@ export function createChecker(d: CheckerDeps): Checker {
       }
       const outcome = await paced(gradeSteps(d.grader, g, code), stale);
       if (outcome === null) return;
-      document.body.dataset.graded = `${g.ex.id}:${show(g, solutionShown, reveal, code, outcome)}`;
+      document.body.dataset.graded = `${g.ex.id}:${showOutcome(d, g, solutionShown, reveal, code, outcome)}`;
       d.shown();
     } finally {
       flight.end(key); // checks run one at a time: a newer one marks its code after this ends
