@@ -63,6 +63,14 @@ describe('npm run cli -- exercises check', () => {
     expect(lineOf(r.out, 'checker-no-if · mistake colours-swapped:')).toContain('fails: The colours are swapped');
   }, TEST_TIMEOUT_MS);
 
+  it('holds for the set written from docs/exercises.md alone (test/fixtures/docs-only-set.json)', async () => {
+    const r = await check(join(REPO_ROOT, 'test/fixtures/docs-only-set.json'));
+    expect(r.code, r.out).toBe(0);
+    expect(r.out).toContain('all 10 checks hold');
+    // right pictures with a forbidden if: the rule's message and the mistake's, both
+    expect(lineOf(r.out, 'checker-no-branches · mistake with-if:')).toMatch(/fails: No branches in this exercise: choose the colour with mix\. \(“if” in the fragment shader, line 9\) \/ Right picture, but with a branch/);
+  }, TEST_TIMEOUT_MS);
+
   it('refuses a bad file naming the field (exit 2), and fails a set whose mistake passes (exit 1)', async () => {
     const bad = join(dir, 'bad.json');
     writeFileSync(bad, JSON.stringify({ format: 'shading-lab-exercises/0', title: 'x', exercises: [] }));
