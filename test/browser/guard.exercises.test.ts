@@ -196,17 +196,27 @@ describe('the Exercises page bounds the loops of what it grades', () => {
 
   it('from a saved draft, on load: the loop is stopped and told, the page answering', async () => {
     const { page } = lab;
-    await page.evaluate(
-      ([key, id, code]) => localStorage.setItem(key, JSON.stringify({ sets: { 'built-in': { passed: [], drafts: { [id]: code }, attempts: {} } } })),
-      [PROGRESS_KEY, EX.id, FORMS[1].code] as const,
-    );
-    await reload(page, `#/exercises?ex=${EX.id}`);
-    expect(await graded(page, EX.id)).toBe('error');
-    const m = await monitor(page);
-    console.log(`guard [exercises, draft] ${FORMS[1].name}: longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the lab's start and the page's mount)`);
+    const loadWithDraft = async (code: ShaderPair) => {
+      await page.evaluate(
+        ([key, id, c]) => localStorage.setItem(key, JSON.stringify({ sets: { 'built-in': { passed: [], drafts: { [id]: c }, attempts: {} } } })),
+        [PROGRESS_KEY, EX.id, code] as const,
+      );
+      await reload(page, `#/exercises?ex=${EX.id}`);
+      const status = await graded(page, EX.id);
+      return { status, ...(await monitor(page)) };
+    };
+    // a fresh load's first check compiles the target and the draft in a new context (the
+    // rasteriser's first compiles are its slowest): the same load with a correct draft is the
+    // baseline for this case, as the baseline test is for the typed ones
+    const correct = await loadWithDraft(EX.solution);
+    expect(correct.status).toBe('pass');
+    const m = await loadWithDraft(FORMS[1].code);
+    const bound = Math.max(gapBound(), 2 * correct.checkGap);
+    console.log(`guard [exercises, draft] ${FORMS[1].name}: longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the lab's start and the page's mount); a correct draft's load ${correct.checkGap} ms; bound ${bound} ms`);
+    expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
     expect((await page.locator('.ex-editor-fragment .cm-line').allTextContents()).join('\n')).toBe(FORMS[1].code.fragment);
-    expect(m.checkGap).toBeLessThan(gapBound());
+    expect(m.checkGap).toBeLessThan(bound);
   });
 
   it('from a teacher’s file whose solution loops: the set is refused, in words, the page answering', async () => {
