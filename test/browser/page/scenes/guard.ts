@@ -7,6 +7,7 @@ import { readGuardPicture, type GuardReading } from '../../../../src/course/guar
 import { BUILT_IN } from '../../../../src/course/sets';
 const EXERCISES = BUILT_IN.exercises;
 import { Grader } from '../../../../src/course/grader';
+import { grade } from '../../../../src/course/grading';
 import { renderer } from '../../../../tools/page/gl';
 
 export interface SolutionDiff {
@@ -25,10 +26,11 @@ export function guardSolutionDiffs(): SolutionDiff[] {
     return EXERCISES.map((ex) => {
       const v = guardStage(ex.solution.vertex, 'vertex');
       const f = guardStage(ex.solution.fragment, 'fragment');
-      const plain = grader.shaderPictures(ex, ex.solution);
-      const guarded = grader.shaderPictures(ex, { vertex: v.text, fragment: f.text });
-      if (!plain.ok) throw new Error(`${ex.id}: the solution does not compile: ${plain.failure.log}`);
-      if (!guarded.ok) throw new Error(`${ex.id}: the guarded solution does not compile: ${guarded.failure.log}`);
+      // as written, and as the grader draws it (guarded, with its check draw first)
+      const plain = grader.shaderPictures(ex, ex.solution, { guard: false });
+      const guarded = grader.shaderPictures(ex, ex.solution);
+      if (!plain.ok) throw new Error(`${ex.id}: the solution does not compile: ${JSON.stringify(plain)}`);
+      if (!guarded.ok) throw new Error(`${ex.id}: the guarded solution was not drawn: ${JSON.stringify(guarded)}`);
       let max = 0;
       let drawn = 0;
       plain.pictures.forEach((p, i) => {
@@ -39,6 +41,20 @@ export function guardSolutionDiffs(): SolutionDiff[] {
         }
       });
       return { id: ex.id, views: plain.pictures.length, max, drawn, loops: v.loops + f.loops };
+    });
+  } finally {
+    grader.dispose();
+  }
+}
+
+/** Every built-in solution graded as the page grades it (the guard on): what the grader said. */
+export function guardSolutionGrades(): { id: string; kind: string; pass: boolean; said: string }[] {
+  const grader = new Grader();
+  try {
+    return EXERCISES.map((ex) => {
+      const o = grade(grader, { setKey: 'built-in', ex }, ex.solution);
+      if (o.kind === 'verdict') return { id: ex.id, kind: o.kind, pass: o.verdict.pass, said: o.verdict.summary };
+      return { id: ex.id, kind: o.kind, pass: false, said: o.kind === 'refused' ? o.message : o.failure.log };
     });
   } finally {
     grader.dispose();
