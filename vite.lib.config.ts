@@ -3,15 +3,18 @@ import { defineConfig } from 'vite';
 // The library: ES modules, three left as a bare import for the user's bundler. One output
 // module per source module (preserveModules), so that with "sideEffects": false in
 // package.json a user's bundler drops whole modules the app does not use (the other
-// materials, their GLSL). Two entries, as package.json "exports" has them: 'shading-lab'
-// (dist/index.js) and 'shading-lab/reference' (dist/reference/index.js, the TypeScript twins
-// of the GLSL). Types: tsconfig.build.json, then scripts/fixDeclarations.mjs.
+// materials, their GLSL). The entries, as package.json "exports" has them: 'shading-lab'
+// (dist/index.js), 'shading-lab/reference' (dist/reference/index.js, the TypeScript twins
+// of the GLSL), 'shading-lab/tsl' (dist/tsl.js, the GLSL library as TSL) and
+// 'shading-lab/webgpu' (dist/webgpu.js, node materials for WebGPURenderer); 'three/webgpu' and
+// 'three/tsl' stay bare imports like 'three'. Types: tsconfig.build.json, then
+// scripts/fixDeclarations.mjs.
 export default defineConfig({
   build: {
     outDir: 'dist',
     emptyOutDir: true,
     lib: {
-      entry: { index: 'src/index.ts', 'reference/index': 'src/reference/index.ts' },
+      entry: { index: 'src/index.ts', 'reference/index': 'src/reference/index.ts', tsl: 'src/tsl/index.ts', webgpu: 'src/webgpu/index.ts' },
       formats: ['es'],
     },
     rollupOptions: {

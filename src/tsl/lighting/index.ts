@@ -1,0 +1,13 @@
+// The lighting terms of the GLSL library (src/glsl/lighting) as TSL: the same names, the same
+// meaning, the same TypeScript twins (src/reference/lighting).
+export { slLambert } from './lambert';
+export { slPhongSpecular } from './phongSpecular';
+export { slBlinnSpecular } from './blinnSpecular';
+export { slSpecularTerm, type SpecularModel } from './specularTerm';
+export { slDistanceAttenuation } from './distanceAttenuation';
+export { slSpotAttenuation } from './spotAttenuation';
+export { slHemisphereAmbient } from './hemisphereAmbient';
+export { slEyeVectorView, slEyeVectorWorld } from './eyeVector';
+export { slDiffuseBrdf, slSpecularBrdf, type Brdf } from './brdf';
+export { slPhongLight, type SlLightSums, type SlPhongOptions } from './phongLight';
+export { slPhongPackedLight, slPackedLightIncidence } from './phongPackedLight';

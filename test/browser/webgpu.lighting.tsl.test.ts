@@ -1,0 +1,46 @@
+// The TSL lighting functions (shading-lab/tsl) against the same TypeScript twins as their GLSL
+// siblings: each function evaluated on the GPU for 512 random inputs, on WebGPURenderer's WebGL2
+// backend (forceWebGL) and on native WebGPU.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { assertWebGPU, type HarnessPage } from './harness/page';
+import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
+import { TSL_CASES } from './webgpu/kit/tslCases';
+import { mulberry32 } from '../shared/random';
+
+let h: HarnessPage;
+beforeAll(async () => {
+  h = await openWebGPUHarness();
+  await assertWebGPU(h.page);
+});
+afterAll(async () => h?.close());
+
+const COUNT = 512;
+// float32 on the GPU against float64 in the twin: |gpu − twin| ≤ 1e-5 + REL·|twin|. Measured worst
+// (relative to max(1, |twin|)) is reported by the assertion's message.
+const ABS = 1e-5;
+const REL = 2e-4;
+
+describe.each(BACKENDS)('the TSL lighting functions on WebGPURenderer (%s backend)', (backend) => {
+  it.each(Object.keys(TSL_CASES))('%s matches its twin', async (name) => {
+    const rand = mulberry32(0x5eed + name.length * 7919 + name.charCodeAt(2));
+    const cases = Array.from({ length: COUNT }, () => TSL_CASES[name](rand));
+    const slotCount = cases[0].slots.length;
+    const slots = Array.from({ length: slotCount }, (_, k) => cases.flatMap((c) => c.slots[k]));
+    const result = await h.call<{ values: number[]; webgpu: boolean }>('evalTslLighting', { backend, name, count: COUNT, slots });
+    expect(result.webgpu, 'the backend three used').toBe(backend === 'webgpu');
+    let worst = 0;
+    let spread = 0;
+    let failures = 0;
+    cases.forEach((c, i) => {
+      c.expected.forEach((want, ch) => {
+        const got = result.values[i * 4 + ch];
+        const err = Math.abs(got - want);
+        worst = Math.max(worst, err / Math.max(1, Math.abs(want)));
+        spread = Math.max(spread, Math.abs(want - cases[0].expected[ch]));
+        if (!(err <= ABS + REL * Math.abs(want))) failures++;
+      });
+    });
+    expect(spread, 'the twin’s values are not all the same').toBeGreaterThan(1e-3);
+    expect(failures, `cases off their twin (worst relative error ${worst.toExponential(2)})`).toBe(0);
+  });
+});

@@ -1,0 +1,142 @@
+// Random inputs for the TSL lighting functions and what their TypeScript twins (src/reference)
+// say for them. Inputs are rounded to float32 first, as the GPU receives them.
+import { blinnSpecular } from '../../../../src/reference/lighting/blinnSpecular';
+import { diffuseBrdf, specularBrdf } from '../../../../src/reference/lighting/brdf';
+import { distanceAttenuation } from '../../../../src/reference/lighting/distanceAttenuation';
+import { eyeVectorView, eyeVectorWorld } from '../../../../src/reference/lighting/eyeVector';
+import { hemisphereAmbient } from '../../../../src/reference/lighting/hemisphereAmbient';
+import { lambert } from '../../../../src/reference/lighting/lambert';
+import { phongLight, specularTerm, type LightSums, type PhongOptions } from '../../../../src/reference/lighting/phongModel';
+import { phongSpecular } from '../../../../src/reference/lighting/phongSpecular';
+import { phongPackedLight, type PackedLight } from '../../../../src/reference/lighting/sceneLights';
+import { spotAttenuation } from '../../../../src/reference/lighting/spotAttenuation';
+import { dot, type Vec3 } from '../../../../src/reference/vec3';
+
+type Rand = () => number;
+type V4 = [number, number, number, number];
+/** One case: its input slots (4 floats each) and the twin's output (1 or 3 numbers). */
+export interface TslCase {
+  slots: V4[];
+  expected: number[];
+}
+
+const f = Math.fround;
+const range = (r: Rand, lo: number, hi: number) => f(lo + (hi - lo) * r());
+function unit(r: Rand): Vec3 {
+  for (;;) {
+    const v = [r() * 2 - 1, r() * 2 - 1, r() * 2 - 1];
+    const len = Math.hypot(v[0], v[1], v[2]);
+    if (len > 0.1 && len <= 1) return [f(v[0] / len), f(v[1] / len), f(v[2] / len)];
+  }
+}
+const color = (r: Rand): Vec3 => [range(r, 0, 2), range(r, 0, 2), range(r, 0, 2)];
+const v4 = (v: readonly number[], w = 0): V4 => [v[0], v[1], v[2], v.length > 3 ? v[3] : w];
+const s = (x: number): V4 => [x, 0, 0, 0];
+
+/**
+ * n, l, e with n·l away from 0 (within 1e-3 the GPU's rounding may flip the step that turns a
+ * light from behind off; the twin's step is exact), and a shininess in [1, 100].
+ */
+function nle(r: Rand) {
+  for (;;) {
+    const n = unit(r);
+    const l = unit(r);
+    if (Math.abs(dot(n, l)) > 1e-3) return { n, l, e: unit(r), p: range(r, 1, 100) };
+  }
+}
+
+const specular = (twin: (n: Vec3, l: Vec3, e: Vec3, p: number) => number) => (r: Rand): TslCase => {
+  const { n, l, e, p } = nle(r);
+  return { slots: [v4(n), v4(l), v4(e), s(p)], expected: [twin(n, l, e, p)] };
+};
+
+const sums0 = (): LightSums => ({ ambient: [0, 0, 0], diffuse: [0, 0, 0], specular: [0, 0, 0] });
+const phongLightCase = (o: PhongOptions, part: 'diffuse' | 'specular') => (r: Rand): TslCase => {
+  const { n, l, e, p } = nle(r);
+  const cl = color(r);
+  return { slots: [v4(n), v4(l), v4(e), v4(cl), s(p)], expected: [...phongLight(sums0(), n, l, e, cl, p, o)[part]] };
+};
+
+/** A directional, point or spot light in the packed form, and a point p it lights from 0.2 to 6 away. */
+function packedLight(r: Rand): { L: PackedLight; p: Vec3 } {
+  const kind = Math.floor(r() * 3);
+  const p: Vec3 = [range(r, -2, 2), range(r, -2, 2), range(r, -2, 2)];
+  const c = color(r);
+  if (kind === 0) return { L: { position: v4(unit(r), -1), colorCutoff: v4(c, 0), spot: [0, 0, 0, 1] }, p };
+  const dir = unit(r);
+  const d = range(r, 0.2, 6);
+  const position: Vec3 = [f(p[0] + dir[0] * d), f(p[1] + dir[1] * d), f(p[2] + dir[2] * d)];
+  const invCutoff = r() < 0.5 ? 0 : f(1 / range(r, d * 0.8, d * 3));
+  const decay = range(r, 0, 2.5);
+  if (kind === 1) return { L: { position: v4(position, decay), colorCutoff: v4(c, invCutoff), spot: [0, 0, 0, 1] }, p };
+  // the axis near the direction to the point, so that the cone's edge is crossed
+  const axis = unit(r).map((x, i) => -dir[i] + 0.4 * x);
+  const len = Math.hypot(...axis);
+  const coneCos = range(r, 0.5, 0.95);
+  const scale = f(1 / range(r, 0.01, 0.2));
+  return { L: { position: v4(position, decay), colorCutoff: v4(c, invCutoff), spot: [f((axis[0] / len) * scale), f((axis[1] / len) * scale), f((axis[2] / len) * scale), f(-coneCos * scale)] }, p };
+}
+const packedCase = (o: PhongOptions, part: 'diffuse' | 'specular') => (r: Rand): TslCase => {
+  const { L, p } = packedLight(r);
+  const { n, e, p: shininess } = nle(r);
+  return { slots: [v4(L.position), v4(L.colorCutoff), v4(L.spot), v4(p), v4(n), v4(e), s(shininess)], expected: [...phongPackedLight(sums0(), L, p, n, e, shininess, o)[part]] };
+};
+
+const blinn: PhongOptions = { specularModel: 'blinn', twoSided: false };
+const phong: PhongOptions = { specularModel: 'phong', twoSided: false };
+const phongTwoSided: PhongOptions = { specularModel: 'phong', twoSided: true };
+
+/** Case generators by the page's case name (test/browser/webgpu/scenes/tslLighting.ts). */
+export const TSL_CASES: Record<string, (r: Rand) => TslCase> = {
+  slLambert: (r) => {
+    const { n, l } = nle(r);
+    return { slots: [v4(n), v4(l)], expected: [lambert(n, l)] };
+  },
+  slPhongSpecular: specular(phongSpecular),
+  slBlinnSpecular: specular(blinnSpecular),
+  'slSpecularTerm:phong': specular((n, l, e, p) => specularTerm(n, l, e, p, 'phong')),
+  'slSpecularTerm:blinn': specular((n, l, e, p) => specularTerm(n, l, e, p, 'blinn')),
+  slDistanceAttenuation: (r) => {
+    const d = range(r, 0.05, 10);
+    const invCutoff = r() < 0.3 ? 0 : f(1 / range(r, d * 0.5, d * 3));
+    const decay = range(r, 0, 3);
+    return { slots: [s(d), s(invCutoff), s(decay)], expected: [distanceAttenuation(d, invCutoff, decay)] };
+  },
+  slSpotAttenuation: (r) => {
+    const angleCos = range(r, -1, 1);
+    const scale = range(r, 0, 20);
+    const offset = f(-range(r, -1, 1) * scale);
+    return { slots: [s(angleCos), s(scale), s(offset)], expected: [spotAttenuation(angleCos, scale, offset)] };
+  },
+  slHemisphereAmbient: (r) => {
+    const n = unit(r);
+    const base = color(r);
+    const g = Array.from({ length: 9 }, () => range(r, -1, 1));
+    return { slots: [v4(n), v4(base), v4(g.slice(0, 3)), v4(g.slice(3, 6)), v4(g.slice(6, 9))], expected: [...hemisphereAmbient(n, base, g)] };
+  },
+  'slEyeVectorView:perspective': (r) => {
+    const p: Vec3 = [range(r, -5, 5), range(r, -5, 5), range(r, -5, -0.5)];
+    return { slots: [v4(p)], expected: [...eyeVectorView(p, false)] };
+  },
+  'slEyeVectorWorld:perspective': (r) => {
+    const p: Vec3 = [range(r, -5, 5), range(r, -5, 5), range(r, -5, 5)];
+    const cam: Vec3 = [range(r, -5, 5), range(r, -5, 5), range(r, 6, 9)];
+    return { slots: [v4(p), v4(cam)], expected: [...eyeVectorWorld(p, cam, [0, 0, 1], false)] };
+  },
+  'slDiffuseBrdf:three': (r) => {
+    const c = color(r);
+    return { slots: [v4(c)], expected: [...diffuseBrdf(c, 'three')] };
+  },
+  'slSpecularBrdf:classic': (r) => {
+    const sum = color(r);
+    const c = color(r);
+    return { slots: [v4(sum), v4(c)], expected: [...specularBrdf(sum, c, 'classic')] };
+  },
+  'slPhongLight:blinn.diffuse': phongLightCase(blinn, 'diffuse'),
+  'slPhongLight:blinn.specular': phongLightCase(blinn, 'specular'),
+  'slPhongLight:phong.specular': phongLightCase(phong, 'specular'),
+  'slPhongLight:phongTwoSided.diffuse': phongLightCase(phongTwoSided, 'diffuse'),
+  'slPhongLight:phongTwoSided.specular': phongLightCase(phongTwoSided, 'specular'),
+  'slPhongPackedLight:blinn.diffuse': packedCase(blinn, 'diffuse'),
+  'slPhongPackedLight:blinn.specular': packedCase(blinn, 'specular'),
+};

@@ -1,0 +1,5 @@
+// The WebGPURenderer harness page: window.sl.scenes[name] for every scene module, one import per file.
+import { registerScenes } from '../../../tools/page/registerScenes';
+import * as tslLighting from './scenes/tslLighting';
+
+registerScenes({ tslLighting });
