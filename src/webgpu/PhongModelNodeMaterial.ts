@@ -1,0 +1,134 @@
+// PhongModelMaterial for three's WebGPURenderer: the same options, defaults, validation, errors
+// and JSON (the schema in src/params/lighting.ts), as a MeshPhongNodeMaterial whose lighting
+// model is the lecture's (ClassicLightingModel) or, with brdf 'three', three's own
+// PhongLightingModel: then it draws what MeshPhongNodeMaterial draws. Fog, clipping, shadows,
+// maps and the output conversion are three's nodes, untouched.
+import { Color, DoubleSide, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
+import { materialReference, vec4 } from 'three/tsl';
+import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type Node, type NodeBuilder } from 'three/webgpu';
+import { PHONG_MODEL_SCHEMA } from '../params/lighting';
+import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
+import { threeFieldsFromJSON } from '../params/threeJSON';
+import { assignThreeParameter, MATERIAL_PARAMETERS, PHONG_PARAMETERS } from '../params/threeParameters';
+import type { ValuesOf } from '../params/types';
+import type { PhongModelOptions } from '../materials/PhongModelMaterial';
+import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
+import { ClassicLightingModel } from './ClassicLightingModel';
+import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
+import { warnUnsupported } from './unsupported';
+
+const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
+const OWNER = 'PhongModelNodeMaterial';
+type V3 = Node<'vec3'>;
+
+export type { PhongModelOptions };
+
+// The options as properties, typed from the schema; three's as MeshPhongMaterial has them.
+export interface PhongModelNodeMaterial extends ValuesOf<typeof PHONG_MODEL_SCHEMA>, Pick<MeshPhongMaterial, keyof typeof PHONG_PARAMETERS> {}
+
+/**
+ * The classic local lighting model of the lecture for WebGPURenderer:
+ *   color = c_e + c_a·l_a + Σ [ max(n·l,0)·c_light·c_d + s·c_light·c_s ]
+ * Phong or Blinn-Phong highlights, two-sided lighting, colour from the uniform, the vertex
+ * colours or the map. Every MeshPhongMaterial parameter works by three's name.
+ */
+export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements SchemaHost {
+  declare readonly isPhongModelNodeMaterial: true;
+  declare readonly params: Record<string, ParamValue>;
+  readonly owner = OWNER;
+  readonly schema = PHONG_MODEL_SCHEMA;
+  readonly threeParameters = PARAMETERS;
+
+  static readonly schema = PHONG_MODEL_SCHEMA;
+
+  constructor(options: PhongModelOptions | null = {}) {
+    installSchemaProperties(new.target, PHONG_MODEL_SCHEMA);
+    super();
+    this.type = OWNER;
+    Object.defineProperty(this, 'isPhongModelNodeMaterial', { value: true });
+    // Everything validated before any state is touched: a bad option leaves nothing half-built.
+    const { own, three } = splitOptions(this, options);
+    const values = { ...validateOptions(OWNER, PHONG_MODEL_SCHEMA, {}, '', true), ...own };
+    Object.defineProperty(this, 'params', { value: {}, enumerable: false });
+    for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
+    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+  }
+
+  /** Validates and applies one option: the path every property setter takes. */
+  setParam(name: string, value: unknown): void {
+    const option = optionName(this, name, value);
+    this.storeParam(option, validateParam(OWNER, name, PHONG_MODEL_SCHEMA[option as keyof typeof PHONG_MODEL_SCHEMA], value));
+  }
+
+  getParam(name: string): ParamValue {
+    return this.params[optionName(this, name, undefined)];
+  }
+
+  /** Sets several options (ours and three's) at once; all are validated before any is applied. */
+  setOptions(options: PhongModelOptions | null | undefined): this {
+    const { own, three } = splitOptions(this, options);
+    for (const [key, value] of Object.entries(own)) this.storeParam(key, value);
+    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    return this;
+  }
+
+  /** The current options as a plain object (colours as THREE.Color). */
+  getOptions(): Record<string, ParamValue> {
+    return { ...this.params };
+  }
+
+  private storeParam(name: string, value: ParamValue): void {
+    const before = this.params[name];
+    this.params[name] = value;
+    if (name === 'twoSided' && value === true) this.side = DoubleSide;
+    warnUnsupported(name, value);
+    const spec = PHONG_MODEL_SCHEMA[name as keyof typeof PHONG_MODEL_SCHEMA];
+    if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
+  }
+
+  // Classic: three's diffuseColor is the surface colour alone (map × vertex colour × opacity),
+  // so that c_d and c_a can each multiply it in the lighting model.
+  override setupDiffuseColor(builder: NodeBuilder): void {
+    if (this.params.brdf !== 'classic' || this.colorNode !== null) return super.setupDiffuseColor(builder);
+    this.colorNode = this.map ? (materialReference('map', 'texture') as unknown as Node<'vec4'>) : vec4(1);
+    try {
+      super.setupDiffuseColor(builder);
+    } finally {
+      this.colorNode = null;
+    }
+  }
+
+  // Typed as three's PhongLightingModel (MeshPhongNodeMaterial's typings ask for it); three only calls the LightingModel interface.
+  override setupLightingModel(): PhongLightingModel {
+    if (this.params.brdf === 'three') return new PhongLightingModel();
+    const diffuse = materialReference('color', 'color') as unknown as V3;
+    const ambient = this.params.ambient === null ? diffuse : (materialReference('ambient', 'color') as unknown as V3);
+    const model: LightingModel = new ClassicLightingModel({ specularModel: this.params.specularModel as 'blinn' | 'phong', twoSided: this.params.twoSided === true, diffuse, ambient });
+    return model as PhongLightingModel;
+  }
+
+  /** Every option and three parameter of `source`; textures are shared, as three's copy does. */
+  override copy(source: PhongModelNodeMaterial): this {
+    super.copy(source);
+    if (source.params) for (const [key, value] of Object.entries(source.params)) this.setParam(key, value instanceof Color ? value.clone() : value);
+    for (const key of Object.keys(PHONG_PARAMETERS)) {
+      assignThreeParameter(this as unknown as Record<string, unknown>, key, (source as unknown as Record<string, unknown>)[key]);
+    }
+    return this;
+  }
+
+  /** three's material JSON plus our options (the same block as PhongModelMaterial's). */
+  override toJSON(meta?: JSONMeta): MaterialJSON {
+    const data = super.toJSON(meta as never) as MaterialJSON & Record<string, unknown>;
+    return Object.assign(data, { [OPTIONS_KEY]: optionsToJSON(PHONG_MODEL_SCHEMA, this.params, meta) });
+  }
+
+  /** Restores what toJSON wrote, every field checked first (as PhongModelMaterial.fromJSON). */
+  override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
+    const data = json as unknown as Record<string, unknown>;
+    const ours = optionsFromJSON(OWNER, PHONG_MODEL_SCHEMA, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
+    const three = threeFieldsFromJSON(OWNER, PARAMETERS, data, textures);
+    this.setOptions({ ...three, ...ours } as PhongModelOptions);
+    return this;
+  }
+}

@@ -1,0 +1,3 @@
+// The lighting area of shading-lab/webgpu.
+export { PhongModelNodeMaterial, type PhongModelOptions } from './PhongModelNodeMaterial';
+export { ClassicLightingModel, type ClassicModelOptions } from './ClassicLightingModel';

@@ -1,0 +1,45 @@
+// One picture, both renderers: the classic model with five kinds of lights drawn by WebGLRenderer
+// with PhongModelMaterial and by WebGPURenderer with PhongModelNodeMaterial, on its WebGL2 backend
+// (forceWebGL) and on native WebGPU; and brdf 'three' against three's MeshPhongNodeMaterial.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
+import { formatStats, pixelStats } from './lighting/pixelStats';
+import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
+import { fiveLightScene } from './webgpu/kit/scenes';
+
+let h: HarnessPage;
+beforeAll(async () => {
+  h = await openWebGPUHarness();
+  await assertWebGPU(h.page);
+});
+afterAll(async () => h?.close());
+
+const SURFACE = { diffuse: 0xc8743a, ambient: 0x3355aa, specular: 0xffffff, shininess: 40, emissive: 0x050505 };
+const MODELS = {
+  'Blinn-Phong': { ...SURFACE, specularModel: 'blinn' },
+  Phong: { ...SURFACE, specularModel: 'phong' },
+  'Phong, two-sided, ambient = diffuse': { ...SURFACE, ambient: null, specularModel: 'phong', twoSided: true },
+};
+
+describe.each(BACKENDS)('the classic model on WebGPURenderer (%s backend) against WebGLRenderer', (backend) => {
+  it.each(Object.keys(MODELS))('%s with five kinds of lights: p99 ≤ 2/255, max ≤ 8/255', async (name) => {
+    const spec = fiveLightScene(MODELS[name as keyof typeof MODELS]);
+    const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', spec));
+    const gpu = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const s = pixelStats(gl, gpu);
+    console.log('FIGURE', backend, name, formatStats(s));
+    expect(s.coverage, 'the sphere covers the image').toBeGreaterThan(0.3);
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
+  });
+
+  it("brdf 'three' draws what MeshPhongNodeMaterial draws", async () => {
+    const params = { color: 0xc8743a, specular: 0x888888, shininess: 40, emissive: 0x050505 };
+    const spec = fiveLightScene({ ...params, brdf: 'three' });
+    const ours = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const three = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec: { ...spec, material: params }, which: 'three' }));
+    const s = pixelStats(ours, three);
+    expect(s.coverage).toBeGreaterThan(0.3);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(0);
+  });
+});
