@@ -1,6 +1,7 @@
 // The WebGPURenderer harness page: window.sl.scenes[name] for every scene module, one import per file.
 import { registerScenes } from '../../../tools/page/registerScenes';
+import * as packedLighting from './scenes/packedLighting';
 import * as phongNode from './scenes/phongNode';
 import * as tslLighting from './scenes/tslLighting';
 
-registerScenes({ phongNode, tslLighting });
+registerScenes({ packedLighting, phongNode, tslLighting });

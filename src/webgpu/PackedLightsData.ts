@@ -1,0 +1,86 @@
+// The scene's packable lights as uniforms in the render group (re-uploaded by three whenever a
+// value changes; a DataTexture is not), written once per render by the shared WebGL layout
+// (packLights: ambient and hemisphere lights folded into base + gradient·n, three vec4s per
+// directional, point or spot light), and read by one loop that hands each light to the material's
+// lighting model. Its shader depends on the capacity only, never on the lights.
+import { Color, Matrix3, Vector4, type Camera, type Light } from 'three';
+import { Loop, int, normalView, positionView, renderGroup, uniform, uniformArray, vec3 } from 'three/tsl';
+import { Node, NodeUpdateType, type NodeBuilder, type NodeFrame } from 'three/webgpu';
+import { lightSet } from '../materials/lighting/lightPack';
+import { packLights } from '../materials/lighting/packLights';
+import { slHemisphereAmbient } from '../tsl/lighting/hemisphereAmbient';
+import { slPackedLightIncidence } from '../tsl/lighting/phongPackedLight';
+
+type V3 = Node<'vec3'>;
+type V4 = Node<'vec4'>;
+/** vec4s a light takes in the uniform array: position, colorCutoff, spot (PackedLight's texels 0–2). */
+const VEC4S = 3;
+
+export class PackedLightsData extends Node {
+  static get type(): string {
+    return 'PackedLightsData';
+  }
+  private lights: readonly Light[] = [];
+  private readonly rows: Vector4[];
+  private readonly rowsNode;
+  private readonly countNode = uniform(0, 'int').setGroup(renderGroup);
+  private readonly ambientNode = uniform(new Color(0, 0, 0)).setGroup(renderGroup);
+  private readonly gradientNode = uniform(new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0)).setGroup(renderGroup);
+  /** Lights packed at the last update (more than `capacity` are left out). */
+  count = 0;
+
+  constructor(readonly capacity: number) {
+    super('void');
+    this.rows = Array.from({ length: capacity * VEC4S }, () => new Vector4());
+    this.rowsNode = uniformArray(this.rows, 'vec4').setGroup(renderGroup);
+    this.updateType = NodeUpdateType.RENDER;
+  }
+
+  override isCacheable(): boolean {
+    return false;
+  }
+
+  setLights(lights: readonly Light[]): this {
+    this.lights = lights;
+    return this;
+  }
+
+  /** How many directional, point and spot lights the lights hold (ambient and hemisphere ones are folded). */
+  static slotsFor(lights: readonly Light[]): number {
+    return lights.filter((l) => !(l as { isAmbientLight?: boolean }).isAmbientLight && !(l as { isHemisphereLight?: boolean }).isHemisphereLight).length;
+  }
+
+  override update(frame: NodeFrame): undefined {
+    const camera = frame.camera as Camera;
+    const packed = packLights(lightSet(this.lights, [], camera, 'view'));
+    this.ambientNode.value.setRGB(...packed.ambient);
+    this.gradientNode.value.fromArray(packed.hemisphereGradient);
+    const n = Math.min(packed.lights.length, this.capacity);
+    for (let i = 0; i < n; i++) {
+      const L = packed.lights[i];
+      this.rows[i * VEC4S].fromArray(L.position);
+      this.rows[i * VEC4S + 1].fromArray(L.colorCutoff);
+      this.rows[i * VEC4S + 2].fromArray(L.spot);
+    }
+    this.count = this.countNode.value = n;
+    return undefined;
+  }
+
+  override setup(builder: NodeBuilder): null {
+    const context = builder.context as unknown as { lightingModel: { direct(input: object, builder: NodeBuilder): void }; reflectedLight: { directDiffuse: V3; directSpecular: V3 }; irradiance: V3 };
+    const { lightingModel, reflectedLight } = context;
+    // ambient and every hemisphere light: irradiance, as three's AmbientLightNode and HemisphereLightNode give it
+    context.irradiance.addAssign(slHemisphereAmbient(normalView as unknown as V3, this.ambientNode as unknown as V3, this.gradientNode as unknown as Node<'mat3'>));
+    const diffuse = vec3(0).toVar('slPackedDiffuse');
+    const specular = vec3(0).toVar('slPackedSpecular');
+    const p = ((builder.context as { positionView?: V3 }).positionView ?? positionView) as V3;
+    Loop(this.countNode, ({ i }: { i: Node<'int'> }) => {
+      const row = (k: number) => this.rowsNode.element(i.mul(int(VEC4S)).add(int(k))) as unknown as V4;
+      const { l, cl } = slPackedLightIncidence(row(0), row(1), row(2), 1, p);
+      lightingModel.direct({ lightDirection: l, lightColor: cl, lightNode: { light: {}, shadowNode: null }, reflectedLight: { directDiffuse: diffuse, directSpecular: specular } }, builder);
+    });
+    reflectedLight.directDiffuse.addAssign(diffuse);
+    reflectedLight.directSpecular.addAssign(specular);
+    return null;
+  }
+}
