@@ -3,9 +3,9 @@
 // model is the lecture's (ClassicLightingModel) or, with brdf 'three', three's own
 // PhongLightingModel: then it draws what MeshPhongNodeMaterial draws. Fog, clipping, shadows,
 // maps and the output conversion are three's nodes, untouched.
-import { Color, DoubleSide, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
-import { materialReference, vec4 } from 'three/tsl';
-import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type Node, type NodeBuilder } from 'three/webgpu';
+import { Color, DoubleSide, Material, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
+import { diffuseColor, emissive, materialEmissive, materialReference, vec3, vec4 } from 'three/tsl';
+import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type LightsNode, type Node, type NodeBuilder } from 'three/webgpu';
 import { PHONG_MODEL_SCHEMA } from '../params/lighting';
 import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
 import { threeFieldsFromJSON } from '../params/threeJSON';
@@ -14,6 +14,7 @@ import type { ValuesOf } from '../params/types';
 import type { PhongModelOptions } from '../materials/PhongModelMaterial';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
 import { ClassicLightingModel } from './ClassicLightingModel';
+import { buildVertexLighting, gouraudColor } from './gouraud';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
 import { warnUnsupported } from './unsupported';
 
@@ -41,10 +42,14 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
 
   static readonly schema = PHONG_MODEL_SCHEMA;
 
+  // three's node materials take their `type` from this (the JSON's and the loaders' name)
+  static override get type(): string {
+    return OWNER;
+  }
+
   constructor(options: PhongModelOptions | null = {}) {
     installSchemaProperties(new.target, PHONG_MODEL_SCHEMA);
     super();
-    this.type = OWNER;
     Object.defineProperty(this, 'isPhongModelNodeMaterial', { value: true });
     // Everything validated before any state is touched: a bad option leaves nothing half-built.
     const { own, three } = splitOptions(this, options);
@@ -101,10 +106,32 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
   // Typed as three's PhongLightingModel (MeshPhongNodeMaterial's typings ask for it); three only calls the LightingModel interface.
   override setupLightingModel(): PhongLightingModel {
     if (this.params.brdf === 'three') return new PhongLightingModel();
+    const model: LightingModel = new ClassicLightingModel(this.classicOptions());
+    return model as PhongLightingModel;
+  }
+
+  private classicOptions() {
     const diffuse = materialReference('color', 'color') as unknown as V3;
     const ambient = this.params.ambient === null ? diffuse : (materialReference('ambient', 'color') as unknown as V3);
-    const model: LightingModel = new ClassicLightingModel({ specularModel: this.params.specularModel as 'blinn' | 'phong', twoSided: this.params.twoSided === true, diffuse, ambient });
-    return model as PhongLightingModel;
+    return { specularModel: this.params.specularModel as 'blinn' | 'phong', twoSided: this.params.twoSided === true, diffuse, ambient };
+  }
+
+  private isGouraud(): boolean {
+    return this.params.shading === 'vertex' && this.params.brdf === 'classic';
+  }
+
+  // Gouraud: the lights at the vertices (gouraud.ts).
+  override setupVertex(builder: NodeBuilder) {
+    const mvp = super.setupVertex(builder);
+    if (this.isGouraud()) buildVertexLighting(builder, (this.lightsNode ?? (builder as unknown as { lightsNode: LightsNode }).lightsNode) as LightsNode, this.classicOptions());
+    return mvp;
+  }
+
+  override setupLighting(builder: NodeBuilder): Node {
+    if (!this.isGouraud()) return super.setupLighting(builder);
+    const color = gouraudColor(this.classicOptions(), (diffuseColor as unknown as Node<'vec4'>).rgb);
+    emissive.assign(this.emissiveNode ? vec3(this.emissiveNode as V3) : (materialEmissive as unknown as V3));
+    return color.add(emissive as unknown as V3);
   }
 
   /** Every option and three parameter of `source`; textures are shared, as three's copy does. */
@@ -118,8 +145,8 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
   }
 
   /** three's material JSON plus our options (the same block as PhongModelMaterial's). */
-  override toJSON(meta?: JSONMeta): MaterialJSON {
-    const data = super.toJSON(meta as never) as MaterialJSON & Record<string, unknown>;
+  override toJSON(meta?: JSONMeta): MaterialJSON & { [OPTIONS_KEY]: Record<string, unknown> } {
+    const data = super.toJSON(meta as never);
     return Object.assign(data, { [OPTIONS_KEY]: optionsToJSON(PHONG_MODEL_SCHEMA, this.params, meta) });
   }
 
@@ -128,7 +155,8 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     const data = json as unknown as Record<string, unknown>;
     const ours = optionsFromJSON(OWNER, PHONG_MODEL_SCHEMA, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
     const three = threeFieldsFromJSON(OWNER, PARAMETERS, data, textures);
-    this.setOptions({ ...three, ...ours } as PhongModelOptions);
+    Material.prototype.fromJSON.call(this, three as unknown as MaterialJSON, textures);
+    this.setOptions(ours as PhongModelOptions);
     return this;
   }
 }

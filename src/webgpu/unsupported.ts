@@ -3,7 +3,6 @@
 import type { ParamValue } from '../params/schema';
 
 const NOT_YET: Record<string, (v: ParamValue) => boolean> = {
-  shading: (v) => v === 'vertex',
   debugView: (v) => v !== 'none',
   fixedLights: (v) => Array.isArray(v) && v.length > 0,
 };
@@ -12,5 +11,6 @@ const warned = new Set<string>();
 export function warnUnsupported(name: string, value: ParamValue): void {
   if (!NOT_YET[name]?.(value) || warned.has(name)) return;
   warned.add(name);
-  console.warn(`shading-lab: PhongModelNodeMaterial does not draw ${name}: ${JSON.stringify(value)} yet (docs/webgpu.md); it is kept, and drawn as the default.`);
+  const shown = Array.isArray(value) ? `${value.length} of them` : JSON.stringify(value);
+  console.warn(`shading-lab: PhongModelNodeMaterial does not draw ${name} (${shown}) yet (docs/webgpu.md); the option is kept, the default is drawn.`);
 }

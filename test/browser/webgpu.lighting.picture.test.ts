@@ -19,11 +19,17 @@ const MODELS = {
   'Blinn-Phong': { ...SURFACE, specularModel: 'blinn' },
   Phong: { ...SURFACE, specularModel: 'phong' },
   'Phong, two-sided, ambient = diffuse': { ...SURFACE, ambient: null, specularModel: 'phong', twoSided: true },
+  'Gouraud (Blinn) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'blinn' },
+  'Gouraud (Phong, vertex colours) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'phong' },
 };
+// Gouraud's facets and interpolated highlights are what the comparison must see: 16 × 10 quads.
+const COARSE = { kind: 'sphere', widthSegments: 16, heightSegments: 10 } as const;
 
 describe.each(BACKENDS)('the classic model on WebGPURenderer (%s backend) against WebGLRenderer', (backend) => {
   it.each(Object.keys(MODELS))('%s with five kinds of lights: p99 ≤ 2/255, max ≤ 8/255', async (name) => {
-    const spec = fiveLightScene(MODELS[name as keyof typeof MODELS]);
+    const gouraud = name.startsWith('Gouraud');
+    const base = fiveLightScene(MODELS[name as keyof typeof MODELS]);
+    const spec = gouraud ? { ...base, geometry: COARSE, vertexColors: name.includes('vertex colours') } : base;
     const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', spec));
     const gpu = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
     const s = pixelStats(gl, gpu);
@@ -31,6 +37,16 @@ describe.each(BACKENDS)('the classic model on WebGPURenderer (%s backend) agains
     expect(s.coverage, 'the sphere covers the image').toBeGreaterThan(0.3);
     expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
+  });
+
+  it('Gouraud is per vertex: on the coarse sphere it is far from the per-fragment picture', async () => {
+    const base = fiveLightScene(MODELS['Gouraud (Blinn) on a coarse sphere']);
+    const vertex = { ...base, geometry: COARSE };
+    const fragment = { ...vertex, material: { ...vertex.material, shading: 'fragment' } };
+    const a = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec: vertex }));
+    const b = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec: fragment }));
+    const s = pixelStats(a, b);
+    expect(s.max, formatStats(s)).toBeGreaterThan(24);
   });
 
   it("brdf 'three' draws what MeshPhongNodeMaterial draws", async () => {
