@@ -14,7 +14,9 @@ import type { ValuesOf } from '../params/types';
 import type { PhongModelOptions } from '../materials/PhongModelMaterial';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
 import { ClassicLightingModel } from './ClassicLightingModel';
+import { ThreeLightingModel } from './ThreeLightingModel';
 import { buildVertexLighting, gouraudColor } from './gouraud';
+import { srgbFog } from './srgbFog';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
 import { warnUnsupported } from './unsupported';
 
@@ -91,10 +93,10 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
   }
 
-  // Classic: three's diffuseColor is the surface colour alone (map × vertex colour × opacity),
+  // Our models: three's diffuseColor is the surface colour alone (map × vertex colour × opacity),
   // so that c_d and c_a can each multiply it in the lighting model.
   override setupDiffuseColor(builder: NodeBuilder): void {
-    if (this.params.brdf !== 'classic' || this.colorNode !== null) return super.setupDiffuseColor(builder);
+    if (!this.ownModel() || this.colorNode !== null) return super.setupDiffuseColor(builder);
     this.colorNode = this.map ? (materialReference('map', 'texture') as unknown as Node<'vec4'>) : vec4(1);
     try {
       super.setupDiffuseColor(builder);
@@ -105,9 +107,16 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
 
   // Typed as three's PhongLightingModel (MeshPhongNodeMaterial's typings ask for it); three only calls the LightingModel interface.
   override setupLightingModel(): PhongLightingModel {
-    if (this.params.brdf === 'three') return new PhongLightingModel();
+    if (!this.ownModel()) return new PhongLightingModel();
+    if (this.params.brdf === 'three') return new ThreeLightingModel(this.classicOptions());
     const model: LightingModel = new ClassicLightingModel(this.classicOptions());
     return model as PhongLightingModel;
+  }
+
+  /** Whether the lighting is ours: the classic model, or brdf 'three' with what MeshPhongMaterial lacks (ThreeLightingModel.ts). */
+  private ownModel(): boolean {
+    const p = this.params;
+    return p.brdf === 'classic' || p.ambient !== null || p.twoSided === true || p.specularModel === 'phong';
   }
 
   private classicOptions() {
@@ -132,6 +141,11 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     const color = gouraudColor(this.classicOptions(), (diffuseColor as unknown as Node<'vec4'>).rgb);
     emissive.assign(this.emissiveNode ? vec3(this.emissiveNode as V3) : (materialEmissive as unknown as V3));
     return color.add(emissive as unknown as V3);
+  }
+
+  // Fog in the output's sRGB, as PhongModelMaterial and three's WebGL materials mix it (srgbFog.ts).
+  override setupFog(builder: NodeBuilder, outputNode: Node): Node {
+    return srgbFog(builder, outputNode as Node<'vec4'>) ?? super.setupFog(builder, outputNode);
   }
 
   /** Every option and three parameter of `source`; textures are shared, as three's copy does. */

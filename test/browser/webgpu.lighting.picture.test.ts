@@ -19,13 +19,16 @@ const MODELS = {
   'Blinn-Phong': { ...SURFACE, specularModel: 'blinn' },
   Phong: { ...SURFACE, specularModel: 'phong' },
   'Phong, two-sided, ambient = diffuse': { ...SURFACE, ambient: null, specularModel: 'phong', twoSided: true },
+  "brdf 'three' (MeshPhongMaterial's maths)": { ...SURFACE, ambient: null, brdf: 'three' },
+  "brdf 'three', own ambient colour": { ...SURFACE, brdf: 'three' },
+  "brdf 'three', Phong lobe, two-sided": { ...SURFACE, ambient: null, brdf: 'three', specularModel: 'phong', twoSided: true },
   'Gouraud (Blinn) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'blinn' },
   'Gouraud (Phong, vertex colours) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'phong' },
 };
 // Gouraud's facets and interpolated highlights are what the comparison must see: 16 × 10 quads.
 const COARSE = { kind: 'sphere', widthSegments: 16, heightSegments: 10 } as const;
 
-describe.each(BACKENDS)('the classic model on WebGPURenderer (%s backend) against WebGLRenderer', (backend) => {
+describe.each(BACKENDS)('PhongModelNodeMaterial on WebGPURenderer (%s backend) against PhongModelMaterial on WebGLRenderer', (backend) => {
   it.each(Object.keys(MODELS))('%s with five kinds of lights: p99 ≤ 2/255, max ≤ 8/255', async (name) => {
     const gouraud = name.startsWith('Gouraud');
     const base = fiveLightScene(MODELS[name as keyof typeof MODELS]);
@@ -47,6 +50,17 @@ describe.each(BACKENDS)('the classic model on WebGPURenderer (%s backend) agains
     const b = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec: fragment }));
     const s = pixelStats(a, b);
     expect(s.max, formatStats(s)).toBeGreaterThan(24);
+  });
+
+  it.each(['classic', 'three'])("brdf '%s' under three's fog, as WebGLRenderer mixes it (in sRGB): p99 ≤ 2/255, max ≤ 8/255", async (brdf) => {
+    const spec = { ...fiveLightScene({ ...SURFACE, brdf }), fog: [0x8899aa, 2.4, 4.2] };
+    const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', spec));
+    const gpu = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const s = pixelStats(gl, gpu);
+    console.log('FIGURE', backend, 'fog', brdf, formatStats(s));
+    expect(s.coverage).toBeGreaterThan(0.3);
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
   });
 
   it("brdf 'three' draws what MeshPhongNodeMaterial draws", async () => {
