@@ -6,6 +6,9 @@ import { assertWebGPU, type HarnessPage } from './harness/page';
 import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
 import { TSL_CASES } from './webgpu/kit/tslCases';
 import { mulberry32 } from '../shared/random';
+import { decodePixels, type EncodedPixels } from './harness/page';
+import { formatStats, pixelStats } from './lighting/pixelStats';
+import { fiveLightScene } from './webgpu/kit/scenes';
 
 let h: HarnessPage;
 beforeAll(async () => {
@@ -42,5 +45,19 @@ describe.each(BACKENDS)('the TSL lighting functions on WebGPURenderer (%s backen
     });
     expect(spread, 'the twin’s values are not all the same').toBeGreaterThan(1e-3);
     expect(failures, `cases off their twin (worst relative error ${worst.toExponential(2)})`).toBe(0);
+  });
+});
+
+// The docs' example (docs/webgpu.md): a user's MeshBasicNodeMaterial from slLambert and slBlinnSpecular,
+// against PhongModelNodeMaterial with the same maths (c_s white, no ambient light).
+describe.each(BACKENDS)('the docs’ TSL example (%s backend)', (backend) => {
+  it('draws what PhongModelNodeMaterial draws for one directional light', async () => {
+    const base = fiveLightScene({ diffuse: 0xc8743a, ambient: 0x000000, specular: 0xffffff, shininess: 40 });
+    const spec = { ...base, lights: base.lights.filter((l) => l.kind === 'directional') };
+    const ours = decodePixels(await h.call<EncodedPixels>('renderDocsTslExample', { backend, spec }));
+    const material = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const s = pixelStats(ours, material);
+    expect(s.coverage).toBeGreaterThan(0.3);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(1);
   });
 });

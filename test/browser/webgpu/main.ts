@@ -2,6 +2,7 @@
 import { registerScenes } from '../../../tools/page/registerScenes';
 import * as packedLighting from './scenes/packedLighting';
 import * as phongNode from './scenes/phongNode';
+import * as tslExample from './scenes/tslExample';
 import * as tslLighting from './scenes/tslLighting';
 
-registerScenes({ packedLighting, phongNode, tslLighting });
+registerScenes({ packedLighting, phongNode, tslExample, tslLighting });
