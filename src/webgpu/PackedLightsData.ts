@@ -2,11 +2,12 @@
 // value changes; a DataTexture is not), written once per render by the shared WebGL layout
 // (packLights: ambient and hemisphere lights folded into base + gradient·n, three vec4s per
 // directional, point or spot light), and read by one loop that hands each light to the material's
-// lighting model. Its shader depends on the capacity only, never on the lights.
+// lighting model. Its shader depends on the capacity only, never on the lights. A material's
+// fixed lights (PhongModelNodeMaterial's fixedLights) use it too, as one of its material lightings.
 import { Color, Matrix3, Vector4, type Camera, type Light } from 'three';
 import { Loop, int, normalView, positionView, renderGroup, uniform, uniformArray, vec3 } from 'three/tsl';
 import { Node, NodeUpdateType, type NodeBuilder, type NodeFrame } from 'three/webgpu';
-import { lightSet } from '../materials/lighting/lightPack';
+import { lightSet, type FixedLight } from '../materials/lighting/lightPack';
 import { packLights } from '../materials/lighting/packLights';
 import { slHemisphereAmbient } from '../tsl/lighting/hemisphereAmbient';
 import { slPackedLightIncidence } from '../tsl/lighting/phongPackedLight';
@@ -29,7 +30,14 @@ export class PackedLightsData extends Node {
   /** Lights packed at the last update (more than `capacity` are left out). */
   count = 0;
 
-  constructor(readonly capacity: number) {
+  /**
+   * @param fixed a material's fixed lights (read at each render), for a node that holds those alone:
+   *              then it has no ambient or hemisphere light to add.
+   */
+  constructor(
+    readonly capacity: number,
+    private readonly fixed: (() => readonly FixedLight[]) | null = null,
+  ) {
     super('void');
     this.rows = Array.from({ length: capacity * VEC4S }, () => new Vector4());
     this.rowsNode = uniformArray(this.rows, 'vec4').setGroup(renderGroup);
@@ -52,7 +60,7 @@ export class PackedLightsData extends Node {
 
   override update(frame: NodeFrame): undefined {
     const camera = frame.camera as Camera;
-    const packed = packLights(lightSet(this.lights, [], camera, 'view'));
+    const packed = packLights(lightSet(this.lights, this.fixed?.() ?? [], camera, 'view'));
     this.ambientNode.value.setRGB(...packed.ambient);
     this.gradientNode.value.fromArray(packed.hemisphereGradient);
     const n = Math.min(packed.lights.length, this.capacity);
@@ -70,7 +78,7 @@ export class PackedLightsData extends Node {
     const context = builder.context as unknown as { lightingModel: { direct(input: object, builder: NodeBuilder): void }; reflectedLight: { directDiffuse: V3; directSpecular: V3 }; irradiance: V3 };
     const { lightingModel, reflectedLight } = context;
     // ambient and every hemisphere light: irradiance, as three's AmbientLightNode and HemisphereLightNode give it
-    context.irradiance.addAssign(slHemisphereAmbient(normalView as unknown as V3, this.ambientNode as unknown as V3, this.gradientNode as unknown as Node<'mat3'>));
+    if (!this.fixed) context.irradiance.addAssign(slHemisphereAmbient(normalView as unknown as V3, this.ambientNode as unknown as V3, this.gradientNode as unknown as Node<'mat3'>));
     const diffuse = vec3(0).toVar('slPackedDiffuse');
     const specular = vec3(0).toVar('slPackedSpecular');
     const p = ((builder.context as { positionView?: V3 }).positionView ?? positionView) as V3;

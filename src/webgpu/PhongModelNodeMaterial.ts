@@ -17,10 +17,17 @@ import { ClassicLightingModel } from './ClassicLightingModel';
 import { ThreeLightingModel } from './ThreeLightingModel';
 import { buildVertexLighting, gouraudColor } from './gouraud';
 import { srgbFog } from './srgbFog';
+import { PackedLightsData } from './PackedLightsData';
+import type { FixedLight } from '../materials/lighting/lightPack';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
 import { warnUnsupported } from './unsupported';
 
 const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
+/** The schema's most fixed lights: the fixed-light data's capacity. */
+const FIXED_LIGHTS_MAX = PHONG_MODEL_SCHEMA.fixedLights.max;
+const hasFixed = (v: ParamValue | undefined) => Array.isArray(v) && v.length > 0;
+// not a property: three's render objects hash a material's enumerable properties into their cache key
+const fixedData = new WeakMap<object, PackedLightsData>();
 const OWNER = 'PhongModelNodeMaterial';
 type V3 = Node<'vec3'>;
 
@@ -86,6 +93,8 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
 
   private storeParam(name: string, value: ParamValue): void {
     const before = this.params[name];
+    // fixed lights are data: only their coming or going changes the shader
+    if (name === 'fixedLights' && hasFixed(before) !== hasFixed(value)) this.needsUpdate = true;
     this.params[name] = value;
     if (name === 'twoSided' && value === true) this.side = DoubleSide;
     warnUnsupported(name, value);
@@ -129,10 +138,27 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     return this.params.shading === 'vertex' && this.params.brdf === 'classic';
   }
 
+  /** The material's fixed lights, as data read by one loop (one node a material). */
+  private fixedLightsNode(): PackedLightsData | null {
+    if (!hasFixed(this.params.fixedLights)) return null;
+    let node = fixedData.get(this);
+    if (!node) fixedData.set(this, (node = new PackedLightsData(FIXED_LIGHTS_MAX, () => this.params.fixedLights as unknown as FixedLight[])));
+    return node;
+  }
+
+  override setupMaterialLightings(builder: NodeBuilder) {
+    const lightings = super.setupMaterialLightings(builder);
+    const fixed = this.fixedLightsNode();
+    return fixed ? [...lightings, fixed as unknown as (typeof lightings)[number]] : lightings;
+  }
+
   // Gouraud: the lights at the vertices (gouraud.ts).
   override setupVertex(builder: NodeBuilder) {
     const mvp = super.setupVertex(builder);
-    if (this.isGouraud()) buildVertexLighting(builder, (this.lightsNode ?? (builder as unknown as { lightsNode: LightsNode }).lightsNode) as LightsNode, this.classicOptions());
+    if (this.isGouraud()) {
+      const fixed = this.fixedLightsNode();
+      buildVertexLighting(builder, (this.lightsNode ?? (builder as unknown as { lightsNode: LightsNode }).lightsNode) as LightsNode, this.classicOptions(), fixed ? [fixed] : []);
+    }
     return mvp;
   }
 

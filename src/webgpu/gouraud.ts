@@ -4,7 +4,7 @@
 // lights are built inside setupVertex: a lighting context built with vertexStage() would share
 // its property nodes with the fragment stage and yield the emissive colour alone.
 import { lightingContext, materialSpecular, varyingProperty, vec3 } from 'three/tsl';
-import type { LightsNode, Node, NodeBuilder } from 'three/webgpu';
+import type { LightingNode, LightsNode, Node, NodeBuilder } from 'three/webgpu';
 import type { SlLightSums } from '../tsl/lighting/phongLight';
 import { ClassicLightingModel, type ClassicModelOptions } from './ClassicLightingModel';
 
@@ -18,10 +18,10 @@ export const gouraudVaryings = (): SlLightSums => ({
 });
 
 /** In setupVertex: the scene's lights at the vertex, into the varyings. */
-export function buildVertexLighting(builder: NodeBuilder, lightsNode: LightsNode, options: Omit<ClassicModelOptions, 'sums'>): void {
+export function buildVertexLighting(builder: NodeBuilder, lightsNode: LightsNode, options: Omit<ClassicModelOptions, 'sums'>, materialLightings: Node[] = []): void {
   const sums: SlLightSums = { ambient: vec3(0).toVar('slVertexAmbient'), diffuse: vec3(0).toVar('slVertexDiffuse'), specular: vec3(0).toVar('slVertexSpecular') };
   const stack = (builder as unknown as { stack: { addToStack(node: Node): void } }).stack;
-  stack.addToStack(lightingContext(lightsNode, new ClassicLightingModel({ ...options, sums })) as unknown as Node);
+  stack.addToStack(lightingContext(lightsNode, new ClassicLightingModel({ ...options, sums }), materialLightings as unknown as LightingNode[]) as unknown as Node);
   const out = gouraudVaryings();
   out.ambient.assign(sums.ambient);
   out.diffuse.assign(sums.diffuse);

@@ -4,7 +4,6 @@ import type { ParamValue } from '../params/schema';
 
 const NOT_YET: Record<string, (v: ParamValue) => boolean> = {
   debugView: (v) => v !== 'none',
-  fixedLights: (v) => Array.isArray(v) && v.length > 0,
 };
 const warned = new Set<string>();
 

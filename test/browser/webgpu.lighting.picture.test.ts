@@ -15,6 +15,10 @@ beforeAll(async () => {
 afterAll(async () => h?.close());
 
 const SURFACE = { diffuse: 0xc8743a, ambient: 0x3355aa, specular: 0xffffff, shininess: 40, emissive: 0x050505 };
+const FIXED = [
+  { type: 'directional', frame: 'view', direction: [0.3, 0.2, 1], color: '#ffeedd', intensity: 0.4 },
+  { type: 'point', frame: 'world', position: [0.5, 2, 1.5], color: '#66aaff', intensity: 3, distance: 6, decay: 1.5 },
+];
 const MODELS = {
   'Blinn-Phong': { ...SURFACE, specularModel: 'blinn' },
   Phong: { ...SURFACE, specularModel: 'phong' },
@@ -22,6 +26,8 @@ const MODELS = {
   "brdf 'three' (MeshPhongMaterial's maths)": { ...SURFACE, ambient: null, brdf: 'three' },
   "brdf 'three', own ambient colour": { ...SURFACE, brdf: 'three' },
   "brdf 'three', Phong lobe, two-sided": { ...SURFACE, ambient: null, brdf: 'three', specularModel: 'phong', twoSided: true },
+  'fixed lights (a view-space directional, a world-space point) beside the scene’s': { ...SURFACE, fixedLights: FIXED },
+  'Gouraud (Blinn, fixed lights) on a coarse sphere': { ...SURFACE, shading: 'vertex', fixedLights: FIXED },
   'Gouraud (Blinn) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'blinn' },
   'Gouraud (Phong, vertex colours) on a coarse sphere': { ...SURFACE, shading: 'vertex', specularModel: 'phong' },
 };
@@ -61,6 +67,14 @@ describe.each(BACKENDS)('PhongModelNodeMaterial on WebGPURenderer (%s backend) a
     expect(s.coverage).toBeGreaterThan(0.3);
     expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
+  });
+
+  it('fixed lights are drawn: the picture without them is far from it', async () => {
+    const spec = fiveLightScene(MODELS['fixed lights (a view-space directional, a world-space point) beside the scene’s']);
+    const a = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const b = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec: fiveLightScene(SURFACE) }));
+    const s = pixelStats(a, b);
+    expect(s.max, formatStats(s)).toBeGreaterThan(24);
   });
 
   it("brdf 'three' draws what MeshPhongNodeMaterial draws", async () => {
