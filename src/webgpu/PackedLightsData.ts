@@ -24,6 +24,10 @@ export class PackedLightsData extends Node {
   private lights: readonly Light[] = [];
   private readonly rows: Vector4[];
   private readonly rowsNode;
+  // The same rows as a second buffer for the vertex stage (Gouraud): three gives a uniform array
+  // buffer the visibility of the stage that first reads it, and the render group's bind group
+  // layout is shared by every pipeline of the render, so one buffer cannot serve both stages.
+  private readonly vertexRowsNode;
   private readonly countNode = uniform(0, 'int').setGroup(renderGroup);
   private readonly ambientNode = uniform(new Color(0, 0, 0)).setGroup(renderGroup);
   private readonly gradientNode = uniform(new Matrix3().set(0, 0, 0, 0, 0, 0, 0, 0, 0)).setGroup(renderGroup);
@@ -41,6 +45,7 @@ export class PackedLightsData extends Node {
     super('void');
     this.rows = Array.from({ length: capacity * VEC4S }, () => new Vector4());
     this.rowsNode = uniformArray(this.rows, 'vec4').setGroup(renderGroup);
+    this.vertexRowsNode = uniformArray(this.rows, 'vec4').setGroup(renderGroup);
     this.updateType = NodeUpdateType.RENDER;
   }
 
@@ -82,8 +87,9 @@ export class PackedLightsData extends Node {
     const diffuse = vec3(0).toVar('slPackedDiffuse');
     const specular = vec3(0).toVar('slPackedSpecular');
     const p = ((builder.context as { positionView?: V3 }).positionView ?? positionView) as V3;
+    const rows = (builder as unknown as { shaderStage: string }).shaderStage === 'vertex' ? this.vertexRowsNode : this.rowsNode;
     Loop(this.countNode, ({ i }: { i: Node<'int'> }) => {
-      const row = (k: number) => this.rowsNode.element(i.mul(int(VEC4S)).add(int(k))) as unknown as V4;
+      const row = (k: number) => rows.element(i.mul(int(VEC4S)).add(int(k))) as unknown as V4;
       const { l, cl } = slPackedLightIncidence(row(0), row(1), row(2), 1, p);
       lightingModel.direct({ lightDirection: l, lightColor: cl, lightNode: { light: {}, shadowNode: null }, reflectedLight: { directDiffuse: diffuse, directSpecular: specular } }, builder);
     });

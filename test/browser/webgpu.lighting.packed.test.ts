@@ -25,13 +25,19 @@ const spec = fiveLightScene({ ambient: 0x3355aa, specular: 0xffffff, shininess: 
 // The light-set changes (not recolouring or dimming, which are uniforms in both).
 const SET_CHANGES = ['add a point light', 'add a spot light', 'hide the directional light', 'show it again', 'remove the point light', 'add a second directional light', 'remove every light'];
 
-describe.each(BACKENDS)('PackedLighting on WebGPURenderer (%s backend)', (backend) => {
+// The same with PhongModelNodeMaterial per vertex (its lights built in the vertex stage).
+const CASES = BACKENDS.flatMap((backend) => [
+  [backend, 'per fragment', spec],
+  [backend, 'Gouraud', { ...spec, material: { ...spec.material, shading: 'vertex' } }],
+] as const);
+
+describe.each(CASES)('PackedLighting on WebGPURenderer (%s backend), PhongModelNodeMaterial %s', (backend, shading, spec) => {
   let packed: Sequence;
   let three: Sequence;
   beforeAll(async () => {
     packed = await h.call<Sequence>('lightSequence', { backend, lighting: 'packed', spec });
     three = await h.call<Sequence>('lightSequence', { backend, lighting: 'three', spec });
-    console.log('FIGURE builds', backend, JSON.stringify({ packed: [packed.first, packed.perStep], three: [three.first, three.perStep] }));
+    console.log('FIGURE builds', backend, shading, JSON.stringify({ packed: [packed.first, packed.perStep], three: [three.first, three.perStep] }));
   });
 
   it('ran on the backend asked for', () => {
@@ -60,6 +66,6 @@ describe.each(BACKENDS)('PackedLighting on WebGPURenderer (%s backend)', (backen
       expect(s.coverage, `step ${i}: something is drawn`).toBeGreaterThan(i < packed.pictures.length - 1 ? 0.2 : 0.05);
       expect(s.max, `step ${i}: ${formatStats(s)}`).toBeLessThanOrEqual(1);
     });
-    console.log('FIGURE pixels', backend, 'max /255 per step', maxima.join(' '));
+    console.log('FIGURE pixels', backend, shading, 'max /255 per step', maxima.join(' '));
   });
 });
