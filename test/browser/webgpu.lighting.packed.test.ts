@@ -1,5 +1,5 @@
 // PackedLighting (renderer.lighting = new PackedLighting()): a sequence of light changes (add,
-// remove, hide, show, recolour, dim) rebuilds no node material, ours, three's lit or unlit, where
+// remove, hide, show, recolour, dim) rebuilds no node material, ours, three's lit (Phong, Standard) or unlit, where
 // three's default lighting rebuilds each of them at every change of the light set; and every
 // step's picture equals three's lighting.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -46,14 +46,14 @@ describe.each(CASES)('PackedLighting on WebGPURenderer (%s backend), PhongModelN
   });
 
   it('builds each material once, and never again over the light sequence', () => {
-    // the first frame builds the three spheres' materials and the output pass, as three's lighting does
+    // the first frame builds the four spheres' materials and the output pass, as three's lighting does
     expect(packed.first, 'builds of the first frame').toBe(three.first);
-    expect(packed.first).toBeGreaterThanOrEqual(3);
+    expect(packed.first).toBeGreaterThanOrEqual(4);
     expect(packed.perStep).toEqual(Object.fromEntries(Object.keys(packed.perStep).map((k) => [k, 0])));
   });
 
-  it("three's default lighting rebuilds all three materials at every change of the light set (the oracle)", () => {
-    for (const step of SET_CHANGES) expect(three.perStep[step], step).toBeGreaterThanOrEqual(3);
+  it("three's default lighting rebuilds all four materials at every change of the light set (the oracle)", () => {
+    for (const step of SET_CHANGES) expect(three.perStep[step], step).toBeGreaterThanOrEqual(4);
   });
 
   it("draws every step as three's lighting draws it", () => {

@@ -2,7 +2,7 @@
 // sequence of light changes costs (ours, three's lit, three's unlit material in one scene), and
 // the pixels of each step.
 import { Color, DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry, type Light } from 'three';
-import { Lighting, MeshBasicNodeMaterial, MeshPhongNodeMaterial, NodeMaterial, WebGPURenderer } from 'three/webgpu';
+import { Lighting, MeshBasicNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial, NodeMaterial, WebGPURenderer } from 'three/webgpu';
 import { PackedLighting } from '../../../../src/webgpu/PackedLighting';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
 import { buildLightingScene, type LightingSceneSpec } from '../../../shared/lightingScene';
@@ -62,8 +62,8 @@ function steps(scene: import('three').Scene, lights: Light[]): [string, () => vo
 }
 
 /**
- * Runs the light sequence on a scene of three spheres (PhongModelNodeMaterial, MeshPhongNodeMaterial,
- * MeshBasicNodeMaterial); returns the builds after the first frame and those each step added,
+ * Runs the light sequence on a scene of four spheres (PhongModelNodeMaterial, MeshPhongNodeMaterial,
+ * MeshStandardNodeMaterial, MeshBasicNodeMaterial); returns the builds after the first frame and those each step added,
  * and each step's picture.
  */
 export async function lightSequence(args: { backend: Backend; lighting: 'packed' | 'three'; spec: LightingSceneSpec }) {
@@ -76,7 +76,9 @@ export async function lightSequence(args: { backend: Backend; lighting: 'packed'
   phong.position.set(-0.9, -0.9, 0.5);
   const unlit = new Mesh(geometry, new MeshBasicNodeMaterial({ color: new Color(0x996633) }));
   unlit.position.set(0.9, -0.9, 0.5);
-  scene.add(phong, unlit);
+  const standard = new Mesh(geometry, new MeshStandardNodeMaterial({ color: 0xaaccaa, roughness: 0.4, metalness: 0.2 }));
+  standard.position.set(0.9, 0.9, 0.5);
+  scene.add(phong, unlit, standard);
   const before = totalBuilds();
   const pictures: EncodedPixels[] = [];
   const frame = async () => {
