@@ -20,7 +20,7 @@ import { srgbFog } from './srgbFog';
 import { PackedLightsData } from './PackedLightsData';
 import type { FixedLight } from '../materials/lighting/lightPack';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
-import { warnUnsupported } from './unsupported';
+import { warnUnsupported, warnUnsupportedCombination } from './unsupported';
 
 const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
 /** The schema's most fixed lights: the fixed-light data's capacity. */
@@ -98,6 +98,7 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     this.params[name] = value;
     if (name === 'twoSided' && value === true) this.side = DoubleSide;
     warnUnsupported(name, value);
+    warnUnsupportedCombination(this.params);
     const spec = PHONG_MODEL_SCHEMA[name as keyof typeof PHONG_MODEL_SCHEMA];
     if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
   }

@@ -13,3 +13,10 @@ export function warnUnsupported(name: string, value: ParamValue): void {
   const shown = Array.isArray(value) ? `${value.length} of them` : JSON.stringify(value);
   console.warn(`shading-lab: PhongModelNodeMaterial does not draw ${name} (${shown}) yet (docs/webgpu.md); the option is kept, the default is drawn.`);
 }
+
+/** Gouraud is the classic model's: brdf 'three' with shading 'vertex' is drawn per fragment. */
+export function warnUnsupportedCombination(params: Record<string, ParamValue>): void {
+  if (params.shading !== 'vertex' || params.brdf !== 'three' || warned.has('shading+brdf')) return;
+  warned.add('shading+brdf');
+  console.warn("shading-lab: PhongModelNodeMaterial draws shading 'vertex' with brdf 'classic' only yet (docs/webgpu.md); brdf 'three' is drawn per fragment.");
+}

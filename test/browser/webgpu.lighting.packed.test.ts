@@ -69,3 +69,19 @@ describe.each(CASES)('PackedLighting on WebGPURenderer (%s backend), PhongModelN
     console.log('FIGURE pixels', backend, shading, 'max /255 per step', maxima.join(' '));
   });
 });
+
+describe.each(BACKENDS)('PackedLighting beside three’s own light nodes (%s backend)', (backend) => {
+  it('draws a shadow-casting light (three’s path) with packed lights as three’s lighting draws them', async () => {
+    const packed = decodePixels(await h.call<EncodedPixels>('shadowedPicture', { backend, lighting: 'packed', shadow: true }));
+    const three = decodePixels(await h.call<EncodedPixels>('shadowedPicture', { backend, lighting: 'three', shadow: true }));
+    const unshadowed = decodePixels(await h.call<EncodedPixels>('shadowedPicture', { backend, lighting: 'packed', shadow: false }));
+    const s = pixelStats(packed, three);
+    console.log('FIGURE shadow', backend, formatStats(s));
+    expect(s.coverage).toBeGreaterThan(0.5);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(1);
+    // the shadow is there: the same scene without it differs
+    const shadow = pixelStats(packed, unshadowed);
+    expect(shadow.max, `with and without the shadow: ${formatStats(shadow)}`).toBeGreaterThan(24);
+    expect(shadow.fractionOver(24), 'the shadow covers some of the ground').toBeGreaterThan(0.01);
+  });
+});
