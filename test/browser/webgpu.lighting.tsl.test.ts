@@ -18,10 +18,11 @@ beforeAll(async () => {
 afterAll(async () => h?.close());
 
 const COUNT = 512;
-// float32 on the GPU against float64 in the twin: |gpu − twin| ≤ 1e-5 + REL·|twin|. Measured worst
-// (relative to max(1, |twin|)) is reported by the assertion's message.
-const ABS = 1e-5;
-const REL = 2e-4;
+// float32 on the GPU against float64 in the twin: |gpu − twin| ≤ ABS + REL·|twin|. Measured worst,
+// |gpu − twin| / max(1, |twin|), on SwiftShader: 1.1e-5 (slSpecularTerm 'phong', p up to 100), the
+// same on both backends; printed as FIGURE lines.
+const ABS = 2e-5;
+const REL = 5e-5;
 
 describe.each(BACKENDS)('the TSL lighting functions on WebGPURenderer (%s backend)', (backend) => {
   it.each(Object.keys(TSL_CASES))('%s matches its twin', async (name) => {
@@ -43,6 +44,7 @@ describe.each(BACKENDS)('the TSL lighting functions on WebGPURenderer (%s backen
         if (!(err <= ABS + REL * Math.abs(want))) failures++;
       });
     });
+    console.log('FIGURE', backend, name, 'worst relative error', worst.toExponential(2));
     expect(spread, 'the twin’s values are not all the same').toBeGreaterThan(1e-3);
     expect(failures, `cases off their twin (worst relative error ${worst.toExponential(2)})`).toBe(0);
   });
