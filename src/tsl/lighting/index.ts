@@ -7,6 +7,7 @@ export { slSpecularTerm, type SpecularModel } from './specularTerm';
 export { slDistanceAttenuation } from './distanceAttenuation';
 export { slSpotAttenuation } from './spotAttenuation';
 export { slHemisphereAmbient } from './hemisphereAmbient';
+export { slProbeIrradiance } from './probeIrradiance';
 export { slEyeVectorView, slEyeVectorWorld } from './eyeVector';
 export { slDiffuseBrdf, slSpecularBrdf, type Brdf } from './brdf';
 export { slPhongLight, type SlLightSums, type SlPhongOptions } from './phongLight';

@@ -6,6 +6,7 @@ import { distanceAttenuation } from '../../../../src/reference/lighting/distance
 import { eyeVectorView, eyeVectorWorld } from '../../../../src/reference/lighting/eyeVector';
 import { hemisphereAmbient } from '../../../../src/reference/lighting/hemisphereAmbient';
 import { lambert } from '../../../../src/reference/lighting/lambert';
+import { probeIrradiance } from '../../../../src/reference/lighting/probeIrradiance';
 import { phongLight, specularTerm, type LightSums, type PhongOptions } from '../../../../src/reference/lighting/phongModel';
 import { phongSpecular } from '../../../../src/reference/lighting/phongSpecular';
 import { phongPackedLight, type PackedLight } from '../../../../src/reference/lighting/sceneLights';
@@ -113,6 +114,11 @@ export const TSL_CASES: Record<string, (r: Rand) => TslCase> = {
     const base = color(r);
     const g = Array.from({ length: 9 }, () => range(r, -1, 1));
     return { slots: [v4(n), v4(base), v4(g.slice(0, 3)), v4(g.slice(3, 6)), v4(g.slice(6, 9))], expected: [...hemisphereAmbient(n, base, g)] };
+  },
+  slProbeIrradiance: (r) => {
+    const n = unit(r);
+    const q = Array.from({ length: 6 }, (): Vec3 => [range(r, -1, 1), range(r, -1, 1), range(r, -1, 1)]);
+    return { slots: [v4(n), ...q.map((c) => v4(c))], expected: [...probeIrradiance(n, q)] };
   },
   'slEyeVectorView:perspective': (r) => {
     const p: Vec3 = [range(r, -5, 5), range(r, -5, 5), range(r, -5, -0.5)];

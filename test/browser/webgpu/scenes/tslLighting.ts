@@ -42,6 +42,7 @@ export const TSL_LIGHTING_CASES: Record<string, Case> = {
   slDistanceAttenuation: { args: ['float', 'float', 'float'], out: (a) => sl.slDistanceAttenuation(a[0] as F, a[1] as F, a[2] as F) },
   slSpotAttenuation: { args: ['float', 'float', 'float'], out: (a) => sl.slSpotAttenuation(a[0] as F, a[1] as F, a[2] as F) },
   slHemisphereAmbient: { args: ['vec3', 'vec3', 'mat3'], out: (a) => sl.slHemisphereAmbient(a[0] as V3, a[1] as V3, a[2] as Node<'mat3'>) },
+  slProbeIrradiance: { args: ['vec3', 'vec3', 'vec3', 'vec3', 'vec3', 'vec3', 'vec3'], out: (a) => sl.slProbeIrradiance(...(a as [V3, V3, V3, V3, V3, V3, V3])) },
   'slEyeVectorView:perspective': { args: ['vec3'], out: (a) => sl.slEyeVectorView(a[0] as V3, false) },
   'slEyeVectorWorld:perspective': { args: ['vec3', 'vec3'], out: (a) => sl.slEyeVectorWorld(a[0] as V3, a[1] as V3, mat4(), false) },
   'slDiffuseBrdf:three': { args: ['vec3'], out: (a) => sl.slDiffuseBrdf(a[0] as V3, 'three') },
