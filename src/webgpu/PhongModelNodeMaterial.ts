@@ -1,8 +1,9 @@
 // PhongModelMaterial for three's WebGPURenderer: the same options, defaults, validation, errors
 // and JSON (the schema in src/params/lighting.ts), as a MeshPhongNodeMaterial whose lighting
-// model is the lecture's (ClassicLightingModel) or, with brdf 'three', three's own
-// PhongLightingModel: then it draws what MeshPhongNodeMaterial draws. Fog, clipping, shadows,
-// maps and the output conversion are three's nodes, untouched.
+// model is the lecture's (ClassicLightingModel; per vertex: gouraud.ts) or, with brdf 'three',
+// three's own PhongLightingModel, so that it draws what MeshPhongNodeMaterial draws
+// (ThreeLightingModel where an option of ours goes past it). Clipping, shadows, maps and the output
+// conversion are three's nodes, untouched; fog is mixed as WebGL mixes it (srgbFog.ts).
 import { Color, DoubleSide, Material, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
 import { diffuseColor, emissive, materialEmissive, materialReference, vec3, vec4 } from 'three/tsl';
 import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type LightsNode, type Node, type NodeBuilder } from 'three/webgpu';
