@@ -1,0 +1,204 @@
+// PhongModelMaterial for three's WebGPURenderer: the same options, defaults, validation, errors
+// and JSON (the schema in src/params/lighting.ts), as a MeshPhongNodeMaterial whose lighting
+// model is the lecture's (ClassicLightingModel; per vertex: gouraud.ts) or, with brdf 'three',
+// three's own PhongLightingModel, so that it draws what MeshPhongNodeMaterial draws
+// (ThreeLightingModel where an option of ours goes past it). Clipping, shadows, maps and the output
+// conversion are three's nodes, untouched; fog is mixed as WebGL mixes it (srgbFog.ts).
+import { Color, DoubleSide, Material, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
+import { diffuseColor, emissive, materialEmissive, materialReference, vec3, vec4 } from 'three/tsl';
+import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type LightsNode, type Node, type NodeBuilder } from 'three/webgpu';
+import { PHONG_MODEL_SCHEMA } from '../params/lighting';
+import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
+import { threeFieldsFromJSON } from '../params/threeJSON';
+import { assignThreeParameter, MATERIAL_PARAMETERS, PHONG_PARAMETERS } from '../params/threeParameters';
+import type { ValuesOf } from '../params/types';
+import type { PhongModelOptions } from '../materials/PhongModelMaterial';
+import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
+import { ClassicLightingModel } from './ClassicLightingModel';
+import { ThreeLightingModel } from './ThreeLightingModel';
+import { buildVertexLighting, gouraudColor } from './gouraud';
+import { srgbFog } from './srgbFog';
+import { PackedLightsData } from './PackedLightsData';
+import type { FixedLight } from '../materials/lighting/lightPack';
+import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
+import { warnUnsupported, warnUnsupportedCombination } from './unsupported';
+
+const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
+/** The schema's most fixed lights: the fixed-light data's capacity. */
+const FIXED_LIGHTS_MAX = PHONG_MODEL_SCHEMA.fixedLights.max;
+const hasFixed = (v: ParamValue | undefined) => Array.isArray(v) && v.length > 0;
+// not a property: three's render objects hash a material's enumerable properties into their cache key
+const fixedData = new WeakMap<object, PackedLightsData>();
+const OWNER = 'PhongModelNodeMaterial';
+type V3 = Node<'vec3'>;
+
+export type { PhongModelOptions };
+
+// The options as properties, typed from the schema; three's as MeshPhongMaterial has them.
+export interface PhongModelNodeMaterial extends ValuesOf<typeof PHONG_MODEL_SCHEMA>, Pick<MeshPhongMaterial, keyof typeof PHONG_PARAMETERS> {}
+
+/**
+ * The classic local lighting model of the lecture for WebGPURenderer:
+ *   color = c_e + c_a·l_a + Σ [ max(n·l,0)·c_light·c_d + s·c_light·c_s ]
+ * Phong or Blinn-Phong highlights, two-sided lighting, colour from the uniform, the vertex
+ * colours or the map. Every MeshPhongMaterial parameter works by three's name.
+ */
+export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements SchemaHost {
+  declare readonly isPhongModelNodeMaterial: true;
+  declare readonly params: Record<string, ParamValue>;
+  readonly owner = OWNER;
+  readonly schema = PHONG_MODEL_SCHEMA;
+  readonly threeParameters = PARAMETERS;
+
+  static readonly schema = PHONG_MODEL_SCHEMA;
+
+  // three's node materials take their `type` from this (the JSON's and the loaders' name)
+  static override get type(): string {
+    return OWNER;
+  }
+
+  constructor(options: PhongModelOptions | null = {}) {
+    installSchemaProperties(new.target, PHONG_MODEL_SCHEMA);
+    super();
+    Object.defineProperty(this, 'isPhongModelNodeMaterial', { value: true });
+    // Everything validated before any state is touched: a bad option leaves nothing half-built.
+    const { own, three } = splitOptions(this, options);
+    const values = { ...validateOptions(OWNER, PHONG_MODEL_SCHEMA, {}, '', true), ...own };
+    Object.defineProperty(this, 'params', { value: {}, enumerable: false });
+    for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
+    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+  }
+
+  /** Validates and applies one option: the path every property setter takes. */
+  setParam(name: string, value: unknown): void {
+    const option = optionName(this, name, value);
+    this.storeParam(option, validateParam(OWNER, name, PHONG_MODEL_SCHEMA[option as keyof typeof PHONG_MODEL_SCHEMA], value));
+  }
+
+  getParam(name: string): ParamValue {
+    return this.params[optionName(this, name, undefined)];
+  }
+
+  /** Sets several options (ours and three's) at once; all are validated before any is applied. */
+  setOptions(options: PhongModelOptions | null | undefined): this {
+    const { own, three } = splitOptions(this, options);
+    for (const [key, value] of Object.entries(own)) this.storeParam(key, value);
+    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    return this;
+  }
+
+  /** The current options as a plain object (colours as THREE.Color). */
+  getOptions(): Record<string, ParamValue> {
+    return { ...this.params };
+  }
+
+  private storeParam(name: string, value: ParamValue): void {
+    const before = this.params[name];
+    // fixed lights are data: only their coming or going changes the shader
+    if (name === 'fixedLights' && hasFixed(before) !== hasFixed(value)) this.needsUpdate = true;
+    this.params[name] = value;
+    if (name === 'twoSided' && value === true) this.side = DoubleSide;
+    warnUnsupported(name, value);
+    warnUnsupportedCombination(this.params);
+    const spec = PHONG_MODEL_SCHEMA[name as keyof typeof PHONG_MODEL_SCHEMA];
+    if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
+  }
+
+  // Our models: three's diffuseColor is the surface colour alone (map × vertex colour × opacity),
+  // so that c_d and c_a can each multiply it in the lighting model.
+  override setupDiffuseColor(builder: NodeBuilder): void {
+    if (!this.ownModel() || this.colorNode !== null) return super.setupDiffuseColor(builder);
+    this.colorNode = this.map ? (materialReference('map', 'texture') as unknown as Node<'vec4'>) : vec4(1);
+    try {
+      super.setupDiffuseColor(builder);
+    } finally {
+      this.colorNode = null;
+    }
+  }
+
+  // Typed as three's PhongLightingModel (MeshPhongNodeMaterial's typings ask for it); three only calls the LightingModel interface.
+  override setupLightingModel(): PhongLightingModel {
+    if (!this.ownModel()) return new PhongLightingModel();
+    if (this.params.brdf === 'three') return new ThreeLightingModel(this.classicOptions());
+    const model: LightingModel = new ClassicLightingModel(this.classicOptions());
+    return model as PhongLightingModel;
+  }
+
+  /** Whether the lighting is ours: the classic model, or brdf 'three' with what MeshPhongMaterial lacks (ThreeLightingModel.ts). */
+  private ownModel(): boolean {
+    const p = this.params;
+    return p.brdf === 'classic' || p.ambient !== null || p.twoSided === true || p.specularModel === 'phong';
+  }
+
+  private classicOptions() {
+    const diffuse = materialReference('color', 'color') as unknown as V3;
+    const ambient = this.params.ambient === null ? diffuse : (materialReference('ambient', 'color') as unknown as V3);
+    return { specularModel: this.params.specularModel as 'blinn' | 'phong', twoSided: this.params.twoSided === true, diffuse, ambient };
+  }
+
+  private isGouraud(): boolean {
+    return this.params.shading === 'vertex' && this.params.brdf === 'classic';
+  }
+
+  /** The material's fixed lights, as data read by one loop (one node a material). */
+  private fixedLightsNode(): PackedLightsData | null {
+    if (!hasFixed(this.params.fixedLights)) return null;
+    let node = fixedData.get(this);
+    if (!node) fixedData.set(this, (node = new PackedLightsData(FIXED_LIGHTS_MAX, () => this.params.fixedLights as unknown as FixedLight[])));
+    return node;
+  }
+
+  override setupMaterialLightings(builder: NodeBuilder) {
+    const lightings = super.setupMaterialLightings(builder);
+    const fixed = this.fixedLightsNode();
+    return fixed ? [...lightings, fixed as unknown as (typeof lightings)[number]] : lightings;
+  }
+
+  // Gouraud: the lights at the vertices (gouraud.ts).
+  override setupVertex(builder: NodeBuilder) {
+    const mvp = super.setupVertex(builder);
+    if (this.isGouraud()) {
+      const fixed = this.fixedLightsNode();
+      buildVertexLighting(builder, (this.lightsNode ?? (builder as unknown as { lightsNode: LightsNode }).lightsNode) as LightsNode, this.classicOptions(), fixed ? [fixed] : []);
+    }
+    return mvp;
+  }
+
+  override setupLighting(builder: NodeBuilder): Node {
+    if (!this.isGouraud()) return super.setupLighting(builder);
+    const color = gouraudColor(this.classicOptions(), (diffuseColor as unknown as Node<'vec4'>).rgb);
+    emissive.assign(this.emissiveNode ? vec3(this.emissiveNode as V3) : (materialEmissive as unknown as V3));
+    return color.add(emissive as unknown as V3);
+  }
+
+  // Fog in the output's sRGB, as PhongModelMaterial and three's WebGL materials mix it (srgbFog.ts).
+  override setupFog(builder: NodeBuilder, outputNode: Node): Node {
+    return srgbFog(builder, outputNode as Node<'vec4'>) ?? super.setupFog(builder, outputNode);
+  }
+
+  /** Every option and three parameter of `source`; textures are shared, as three's copy does. */
+  override copy(source: PhongModelNodeMaterial): this {
+    super.copy(source);
+    if (source.params) for (const [key, value] of Object.entries(source.params)) this.setParam(key, value instanceof Color ? value.clone() : value);
+    for (const key of Object.keys(PHONG_PARAMETERS)) {
+      assignThreeParameter(this as unknown as Record<string, unknown>, key, (source as unknown as Record<string, unknown>)[key]);
+    }
+    return this;
+  }
+
+  /** three's material JSON plus our options (the same block as PhongModelMaterial's). */
+  override toJSON(meta?: JSONMeta): MaterialJSON & { [OPTIONS_KEY]: Record<string, unknown> } {
+    const data = super.toJSON(meta as never);
+    return Object.assign(data, { [OPTIONS_KEY]: optionsToJSON(PHONG_MODEL_SCHEMA, this.params, meta) });
+  }
+
+  /** Restores what toJSON wrote, every field checked first (as PhongModelMaterial.fromJSON). */
+  override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
+    const data = json as unknown as Record<string, unknown>;
+    const ours = optionsFromJSON(OWNER, PHONG_MODEL_SCHEMA, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
+    const three = threeFieldsFromJSON(OWNER, PARAMETERS, data, textures);
+    Material.prototype.fromJSON.call(this, three as unknown as MaterialJSON, textures);
+    this.setOptions(ours as PhongModelOptions);
+    return this;
+  }
+}
