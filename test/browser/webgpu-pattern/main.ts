@@ -1,0 +1,3 @@
+import { registerScenes } from '../../../tools/page/registerScenes';
+
+registerScenes(import.meta.glob('./scenes/*.ts', { eager: true }));
