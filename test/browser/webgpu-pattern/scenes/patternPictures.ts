@@ -1,0 +1,32 @@
+// One pattern plane (tools/page/patternPlane.ts, the pattern tests' views) drawn by WebGLRenderer
+// with PatternMaterial and by WebGPURenderer with PatternNodeMaterial, to the canvas (8-bit sRGB).
+import { PatternMaterial } from '../../../../src/materials/PatternMaterial';
+import { PatternNodeMaterial } from '../../../../src/webgpu/PatternNodeMaterial';
+import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
+import { patternBuildPlane, type PlaneSceneArgs } from '../../../../tools/page/patternPlane';
+import { rendererFor, type Backend } from '../renderers';
+import { renderCanvas } from '../readCanvas';
+
+/** WebGLRenderer, PatternMaterial. */
+export function patternPictureGL(args: PlaneSceneArgs): EncodedPixels {
+  const s = patternBuildPlane(args);
+  const material = new PatternMaterial(args.material);
+  s.mesh.material = material;
+  const pixels = renderPixels(renderer(args.width, args.height), s.scene, s.camera);
+  material.dispose();
+  s.mesh.geometry.dispose();
+  return pixels;
+}
+
+/** WebGPURenderer on a backend, PatternNodeMaterial with the same options. */
+export async function patternPictureNode(args: PlaneSceneArgs & { backend: Backend }): Promise<EncodedPixels> {
+  const r = await rendererFor(args.backend);
+  r.setSize(args.width, args.height, false);
+  const s = patternBuildPlane(args);
+  const material = new PatternNodeMaterial(args.material);
+  s.mesh.material = material;
+  const pixels = renderCanvas(r, s.scene, s.camera);
+  material.dispose();
+  s.mesh.geometry.dispose();
+  return pixels;
+}
