@@ -2,7 +2,7 @@
 // JSON (PATTERN_SCHEMA, src/params/pattern.ts), as a MeshBasicNodeMaterial whose colour is the
 // filtered pattern, composed from the TSL library (src/tsl). Fog, clipping, tone mapping and the
 // output conversion are three's nodes, untouched: the pattern is mixed in linear RGB.
-import { Color, type MaterialJSON, type Texture } from 'three';
+import { Color, Material, type MaterialJSON, type Texture } from 'three';
 import { mix, uniform, uv, vec3, vec4 } from 'three/tsl';
 import { MeshBasicNodeMaterial, type Node, type NodeBuilder, type UniformNode } from 'three/webgpu';
 import { PATTERN_SCHEMA } from '../params/pattern';
@@ -48,11 +48,15 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
 
   static readonly schema = PATTERN_SCHEMA;
 
+  // A node material's `type` is its class's (NodeMaterial's getter): what toJSON writes and MaterialLoader reads.
+  static override get type(): string {
+    return OWNER;
+  }
+
   // null and undefined are no options, as three's materials take them.
   constructor(options: PatternOptions | null = {}) {
     installSchemaProperties(new.target, PATTERN_SCHEMA);
     super();
-    this.type = OWNER;
     Object.defineProperty(this, 'isPatternNodeMaterial', { value: true });
     // Everything validated before any state is touched: a bad option leaves nothing half-built.
     const { own, three } = splitOptions(this, options);
@@ -144,7 +148,9 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
     const data = json as unknown as Record<string, unknown>;
     const ours = optionsFromJSON(OWNER, PATTERN_SCHEMA, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
     const three = threeFieldsFromJSON(OWNER, MATERIAL_PARAMETERS, data, textures);
-    this.setOptions({ ...three, ...ours } as PatternOptions);
+    // three's fields (uuid among them) through three's own reader, as SchemaMaterial does; ours through the schema.
+    Material.prototype.fromJSON.call(this, three as unknown as MaterialJSON, textures);
+    this.setOptions(ours as PatternOptions);
     return this;
   }
 }
