@@ -10,3 +10,4 @@ export { slAsinPositive, slDiscSegment, slDiscQuadrant, slDiscBox } from './disc
 export { slSupersampleOffset } from './supersample';
 export { slPlaneUv } from './planeUv';
 export { slColorError } from './colorError';
+export { dFdxFine, dFdyFine } from './fineDerivatives';
