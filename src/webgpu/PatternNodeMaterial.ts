@@ -2,19 +2,16 @@
 // JSON (PATTERN_SCHEMA, src/params/pattern.ts), as a MeshBasicNodeMaterial whose colour is the
 // filtered pattern, composed from the TSL library (src/tsl). Fog, clipping, tone mapping and the
 // output conversion are three's nodes, untouched: the pattern is mixed in linear RGB.
-import { Color, Material, type MaterialJSON, type Texture } from 'three';
-import { mix, uniform, uv, vec3, vec4 } from 'three/tsl';
-import { MeshBasicNodeMaterial, type Node, type NodeBuilder, type UniformNode } from 'three/webgpu';
+import { Color } from 'three';
+import { mix, uniform, uv, vec4 } from 'three/tsl';
+import type { Node, NodeBuilder, UniformNode } from 'three/webgpu';
 import { PATTERN_SCHEMA } from '../params/pattern';
-import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
-import { threeFieldsFromJSON } from '../params/threeJSON';
-import { assignThreeParameter, MATERIAL_PARAMETERS } from '../params/threeParameters';
+import type { ParamValue } from '../params/schema';
 import type { ValuesOf } from '../params/types';
 import type { PatternOptions } from '../materials/PatternMaterial';
-import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
 import type { AntialiasMode, PatternName } from '../reference/pattern/names';
 import { patternCoverage } from './pattern/patternCoverage';
-import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
+import { SchemaBasicNodeMaterial } from './pattern/SchemaBasicNodeMaterial';
 
 const OWNER = 'PatternNodeMaterial';
 const NUMBERS = ['frequency', 'width', 'blur'] as const;
@@ -31,9 +28,8 @@ export interface PatternNodeMaterial extends ValuesOf<typeof PATTERN_SCHEMA> {}
  * `lit: true` (the pattern as the lighting model's diffuse colour) is not drawn yet: it warns once
  * and draws unlit.
  */
-export class PatternNodeMaterial extends MeshBasicNodeMaterial implements SchemaHost {
+export class PatternNodeMaterial extends SchemaBasicNodeMaterial<PatternOptions> {
   declare readonly isPatternNodeMaterial: true;
-  declare readonly params: Record<string, ParamValue>;
   declare private readonly slUniforms: {
     color1: UniformNode<'color', Color>;
     color2: UniformNode<'color', Color>;
@@ -42,9 +38,6 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
     blur: UniformNode<'float', number>;
     samples: UniformNode<'int', number>;
   };
-  readonly owner = OWNER;
-  readonly schema = PATTERN_SCHEMA;
-  readonly threeParameters = MATERIAL_PARAMETERS;
 
   static readonly schema = PATTERN_SCHEMA;
 
@@ -55,13 +48,11 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
 
   // null and undefined are no options, as three's materials take them.
   constructor(options: PatternOptions | null = {}) {
-    installSchemaProperties(new.target, PATTERN_SCHEMA);
-    super();
+    super(OWNER, PATTERN_SCHEMA, options);
     Object.defineProperty(this, 'isPatternNodeMaterial', { value: true });
-    // Everything validated before any state is touched: a bad option leaves nothing half-built.
-    const { own, three } = splitOptions(this, options);
-    const values = { ...validateOptions(OWNER, PATTERN_SCHEMA, {}, '', true), ...own };
-    Object.defineProperty(this, 'params', { value: {}, enumerable: false });
+  }
+
+  protected initNodes(): void {
     Object.defineProperty(this, 'slUniforms', {
       value: {
         color1: uniform(new Color()),
@@ -72,48 +63,15 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
         samples: uniform(4, 'int'),
       },
     });
-    for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
-    // Unlit, PatternMaterial adds no emissive. three's NodeMaterial would add material.emissive ×
-    // emissiveIntensity (our `emissive` option is a Color), and a MeshBasicMaterial has no
-    // emissiveIntensity: undefined makes the sum NaN, drawn black.
-    (this as unknown as { emissiveNode: Node | null }).emissiveNode = vec3(0); // NodeMaterial's field, missing from MeshBasicNodeMaterial's typings
   }
 
-  /** Validates and applies one option: the path every property setter takes. */
-  setParam(name: string, value: unknown): void {
-    const option = optionName(this, name, value);
-    this.storeParam(option, validateParam(OWNER, name, PATTERN_SCHEMA[option as keyof typeof PATTERN_SCHEMA], value));
-  }
-
-  getParam(name: string): ParamValue {
-    return this.params[optionName(this, name, undefined)];
-  }
-
-  /** Sets several options (ours and three's) at once; all are validated before any is applied. */
-  setOptions(options: PatternOptions | null | undefined): this {
-    const { own, three } = splitOptions(this, options);
-    for (const [key, value] of Object.entries(own)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
-    return this;
-  }
-
-  /** The current options as a plain object (colours as THREE.Color). */
-  getOptions(): Record<string, ParamValue> {
-    return { ...this.params };
-  }
-
-  private storeParam(name: string, value: ParamValue): void {
-    const before = this.params[name];
-    this.params[name] = value;
+  protected applyParam(name: string, value: ParamValue): void {
     const u = this.slUniforms;
     // The option's Color is the uniform's value: material.color1.set(…) works in place.
     if (name === 'color1' || name === 'color2') u[name].value = value as Color;
     else if ((NUMBERS as readonly string[]).includes(name)) u[name as (typeof NUMBERS)[number]].value = value as number;
     else if (name === 'samples') u.samples.value = value as number;
     else if (name === 'lit' && value === true) warnLit();
-    const spec = PATTERN_SCHEMA[name as keyof typeof PATTERN_SCHEMA];
-    if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
   }
 
   // The surface colour: three's diffuseColor is the pattern (opacity kept), as PatternMaterial's
@@ -127,31 +85,6 @@ export class PatternNodeMaterial extends MeshBasicNodeMaterial implements Schema
     } finally {
       this.colorNode = null;
     }
-  }
-
-  /** Every option and three parameter of `source`; textures are shared, as three's copy does. */
-  override copy(source: PatternNodeMaterial): this {
-    super.copy(source);
-    // MeshBasicMaterial.copy assigned `color` (our alias of diffuse) from the source: set again below.
-    if (source.params) for (const [key, value] of Object.entries(source.params)) this.setParam(key, value instanceof Color ? value.clone() : value);
-    return this;
-  }
-
-  /** three's material JSON plus our options (the same block as PatternMaterial's). */
-  override toJSON(meta?: JSONMeta): MaterialJSON {
-    const data = super.toJSON(meta as never) as MaterialJSON & Record<string, unknown>;
-    return Object.assign(data, { [OPTIONS_KEY]: optionsToJSON(PATTERN_SCHEMA, this.params, meta) });
-  }
-
-  /** Restores what toJSON wrote, every field checked first (as PatternMaterial.fromJSON). */
-  override fromJSON(json: MaterialJSON, textures: Record<string, Texture>): this {
-    const data = json as unknown as Record<string, unknown>;
-    const ours = optionsFromJSON(OWNER, PATTERN_SCHEMA, hasOwn(data, OPTIONS_KEY) ? data[OPTIONS_KEY] : undefined, textures);
-    const three = threeFieldsFromJSON(OWNER, MATERIAL_PARAMETERS, data, textures);
-    // three's fields (uuid among them) through three's own reader, as SchemaMaterial does; ours through the schema.
-    Material.prototype.fromJSON.call(this, three as unknown as MaterialJSON, textures);
-    this.setOptions(ours as PatternOptions);
-    return this;
   }
 }
 
