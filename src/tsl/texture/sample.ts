@@ -2,7 +2,8 @@
 // sampleBias, sampleLevel, sampleGrad in src/reference/texture/sampleLevel.ts.
 // Plain functions, not layout Fns: a sampled texture is a node of its own in TSL, not a
 // function argument, so each returns the texture node configured for that call.
-import { dFdx, dFdy, float, texture } from 'three/tsl';
+import { float, texture } from 'three/tsl';
+import { dFdxFine, dFdyFine } from '../aa/fineDerivatives';
 import type { Node, Texture, TextureNode } from 'three/webgpu';
 
 type Map = Texture | TextureNode;
@@ -15,5 +16,5 @@ export const slSampleBias = (map: Map, uv: Node<'vec2'>, bias: Scalar): TextureN
 /** slSampleLevel: the level given, not estimated; works in the vertex stage too. */
 export const slSampleLevel = (map: Map, uv: Node<'vec2'>, level: Scalar): TextureNode => texture(map, uv).level(node(level));
 
-/** slSampleGrad: the derivatives of uv scaled by gradScale (the anisotropic footprint with them). Fragment stage only. */
-export const slSampleGrad = (map: Map, uv: Node<'vec2'>, gradScale: Scalar): TextureNode => texture(map, uv).grad(dFdx(uv).mul(gradScale), dFdy(uv).mul(gradScale));
+/** slSampleGrad: the derivatives of uv (per pixel: dFdxFine) scaled by gradScale, the anisotropic footprint with them. Fragment stage only. */
+export const slSampleGrad = (map: Map, uv: Node<'vec2'>, gradScale: Scalar): TextureNode => texture(map, uv).grad(dFdxFine(uv).mul(gradScale), dFdyFine(uv).mul(gradScale));
