@@ -121,9 +121,15 @@ export class TextureNodeMaterial extends SchemaBasicNodeMaterial<TextureMaterial
     const heightUv = n.displacementTransform.mul(vec3(uv(), 1)).xy as unknown as Node<'vec2'>;
     const height = slSampleLevel(n.displacementMap, heightUv, n.displacementLevel).r as unknown as Node<'float'>;
     this.positionNode = slDisplaceByHeight(positionLocal, normalLocal, height, n.displacementScale) as unknown as Node<'vec3'>;
+    // three's NodeMaterial displaces by `material.displacementMap` itself (at the automatic level,
+    // plus a displacementBias we do not have: NaN, nothing drawn). Ours replaces it, so the
+    // option is hidden from three while it builds the position.
+    const map = this.params.displacementMap;
+    this.params.displacementMap = null;
     try {
       return super.setupPosition(builder);
     } finally {
+      this.params.displacementMap = map;
       this.positionNode = null;
     }
   }

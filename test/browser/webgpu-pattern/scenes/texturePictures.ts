@@ -1,6 +1,7 @@
 // A textured plane at a grazing angle (the pattern tests' grazing view) drawn by WebGLRenderer with
 // TextureMaterial and by WebGPURenderer with TextureNodeMaterial, to the canvas (8-bit sRGB).
-import { RepeatWrapping, type Material } from 'three';
+import { Mesh, PerspectiveCamera, PlaneGeometry, RepeatWrapping, Scene, type Material } from 'three';
+import { hillsTexture } from '../../../../src/textures/heightMap';
 import { TextureMaterial, type TextureMaterialOptions } from '../../../../src/materials/TextureMaterial';
 import { TextureNodeMaterial } from '../../../../src/webgpu/TextureNodeMaterial';
 import { checkerboardTexture } from '../../../../src/textures/checkerboard';
@@ -47,6 +48,43 @@ export async function texturePictureNode(args: TexturePictureArgs & { backend: B
   r.setSize(args.width, args.height, false);
   const { s, done } = scene(args, (o) => new TextureNodeMaterial(o));
   const pixels = renderCanvas(r, s.scene, s.camera);
+  done();
+  return pixels;
+}
+
+// A plane displaced by a height map (TextureMaterial's heightmap tool), seen from above at a slant.
+function hills(make: (options: TextureMaterialOptions) => Material, width: number, height: number) {
+  const map = checkerboardTexture({ size: 64, checks: 8 });
+  const heights = hillsTexture(64, 3);
+  const material = make({ map, displacementMap: heights, displacementScale: 0.35, displacementLevel: 1 });
+  const mesh = new Mesh(new PlaneGeometry(2, 2, 96, 96), material);
+  mesh.rotation.x = -Math.PI / 2;
+  const scene = new Scene().add(mesh);
+  const camera = new PerspectiveCamera(45, width / height, 0.1, 20);
+  camera.position.set(0.4, 1.6, 2.2);
+  camera.lookAt(0, 0, 0);
+  scene.updateMatrixWorld(true);
+  const done = () => {
+    material.dispose();
+    map.dispose();
+    heights.dispose();
+    mesh.geometry.dispose();
+  };
+  return { scene, camera, done };
+}
+
+export function heightPictureGL(args: { width: number; height: number }): EncodedPixels {
+  const { scene, camera, done } = hills((o) => new TextureMaterial(o), args.width, args.height);
+  const pixels = renderPixels(renderer(args.width, args.height), scene, camera);
+  done();
+  return pixels;
+}
+
+export async function heightPictureNode(args: { width: number; height: number; backend: Backend }): Promise<EncodedPixels> {
+  const r = await rendererFor(args.backend);
+  r.setSize(args.width, args.height, false);
+  const { scene, camera, done } = hills((o) => new TextureNodeMaterial(o), args.width, args.height);
+  const pixels = renderCanvas(r, scene, camera);
   done();
   return pixels;
 }
