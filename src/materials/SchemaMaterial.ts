@@ -51,6 +51,17 @@ export abstract class SchemaMaterial<Options extends object = object> extends Sh
     this.needsUpdate = true;
   }
 
+  /**
+   * Read by WebGPURenderer only: its render objects read every getter of a material's
+   * prototype chain for their cache key, which WebGLRenderer never does. So a GLSL material
+   * drawn by WebGPURenderer is an error that names the node class to use, where three would
+   * only log "not compatible" and draw something else.
+   */
+  get webGPUNodeMaterial(): never {
+    const node = this.owner.replace(/Material$/, 'NodeMaterial');
+    throw new Error(`shading-lab: ${this.owner} is a GLSL material for WebGLRenderer. With WebGPURenderer use ${node} from 'shading-lab/webgpu': it takes the same options (new ${node}(options)).`);
+  }
+
   /** Creates uniforms, defines and shader sources; runs before the first applyParam. */
   protected abstract initShader(): void;
   /** Pushes one validated value into uniforms or defines. */

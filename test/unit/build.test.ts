@@ -1,5 +1,5 @@
 import { existsSync, readdirSync, readFileSync, rmSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { dirname, join, relative } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { build } from 'vite';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -16,9 +16,9 @@ const jsFiles = (dir: string): string[] =>
 describe('npm run build (library)', () => {
   it('writes ES modules, one per source module, that import three as a bare specifier and work', async () => {
     await build({ configFile: join(REPO_ROOT, 'vite.lib.config.ts'), root: REPO_ROOT, logLevel: 'error', build: { outDir, emptyOutDir: true } });
-    // the two entries of package.json "exports"
+    // the entries of package.json "exports"
     const pkg = JSON.parse(readFileSync(join(REPO_ROOT, 'package.json'), 'utf8'));
-    for (const entry of ['.', './reference']) {
+    for (const entry of ['.', './reference', './tsl', './webgpu']) {
       const file = join(outDir, relative('dist', pkg.exports[entry].import));
       expect(existsSync(file), `${entry} → ${file}`).toBe(true);
     }
@@ -26,11 +26,22 @@ describe('npm run build (library)', () => {
     expect(files.length).toBeGreaterThan(20);
     for (const file of files) {
       const code = readFileSync(file, 'utf8');
-      // the only bare import is three; three itself is not bundled in
-      for (const [, spec] of code.matchAll(/^import[^'"]*from "([^"]+)";/gm)) expect(spec.startsWith('.') || spec === 'three', `${relative(outDir, file)}: ${spec}`).toBe(true);
+      // the only bare imports are three's (three/tsl and three/webgpu for the node entries); three itself is not bundled in
+      for (const [, spec] of code.matchAll(/^import[^'"]*from "([^"]+)";/gm)) expect(spec.startsWith('.') || ['three', 'three/tsl', 'three/webgpu'].includes(spec), `${relative(outDir, file)}: ${spec}`).toBe(true);
       expect(code).not.toMatch(/class WebGLRenderer/);
     }
     expect(readFileSync(join(outDir, 'materials', 'PhongModelMaterial.js'), 'utf8')).toMatch(/^import \{[^}]+\} from "three";/m);
+    // WebGL users pay nothing for the node entries: nothing 'shading-lab' imports reaches three/tsl or three/webgpu
+    const reached = new Set<string>();
+    const visit = (file: string): void => {
+      if (reached.has(file)) return;
+      reached.add(file);
+      const code = readFileSync(file, 'utf8');
+      expect(code, `${relative(outDir, file)} (reached from index.js)`).not.toMatch(/from "three\/(tsl|webgpu)"/);
+      for (const [, spec] of code.matchAll(/^(?:import|export)[^'"]*from "(\.[^"]+)";/gm)) visit(join(dirname(file), spec));
+    };
+    visit(join(outDir, 'index.js'));
+    expect(reached.size).toBeGreaterThan(20);
     const lib = await import(pathToFileURL(join(outDir, 'index.js')).href);
     const m = new lib.PhongModelMaterial({ shininess: 12 });
     expect(m.shininess).toBe(12);
