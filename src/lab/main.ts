@@ -1,12 +1,12 @@
 import './style.css';
+import { COURSE_PAGES } from './core/coursePages';
+import { pageEntries } from './core/pageEntries';
+import type { LabPage, PageMeta } from './core/page';
 import { mountShell } from './core/shell';
-import type { LabPage } from './core/page';
 
-// Pages are discovered, not listed: src/lab/pages/<id>/index.ts exports `page`.
-const modules = import.meta.glob<{ page: LabPage }>('./pages/*/index.ts', { eager: true });
-const pages = Object.values(modules)
-  .map((m) => m.page)
-  .filter(Boolean)
-  .sort((a, b) => a.order - b.order);
+// Pages are discovered, not listed: src/lab/pages/<id>/meta.ts says what the navigation shows
+// (loaded now), index.ts exports `page` (loaded when the page is opened: one chunk per page).
+const metas = import.meta.glob<PageMeta>('./pages/*/meta.ts', { eager: true, import: 'meta' });
+const loaders = import.meta.glob<LabPage>('./pages/*/index.ts', { import: 'page' });
 
-mountShell(document.getElementById('lab')!, pages);
+mountShell(document.getElementById('lab')!, pageEntries(metas, loaders, COURSE_PAGES));

@@ -1,5 +1,5 @@
 import { el } from './dom';
-import type { LabPage } from './page';
+import type { PageMeta } from './page';
 
 /** The rendered signal (document.body.dataset.rendered) of the page shown for an address that names no page. */
 export const NOT_FOUND_SIGNAL = 'not-found';
@@ -8,7 +8,7 @@ export const NOT_FOUND_SIGNAL = 'not-found';
  * What an address that names no page (or does not decode) shows: why, in words, and a link to
  * every page, beside the navigation. The address is shown as text only, cut to a sensible length.
  */
-export function showNotFound(viewport: HTMLElement, pages: readonly LabPage[], problem: string): () => void {
+export function showNotFound(viewport: HTMLElement, pages: readonly PageMeta[], problem: string): () => void {
   const box = el('div', 'lab-not-found');
   box.setAttribute('role', 'alert');
   const list = el('ul');

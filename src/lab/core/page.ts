@@ -1,8 +1,9 @@
 /**
- * A page of the lab. Pages are discovered from src/lab/pages/<id>/index.ts (its
- * `page` export), so adding one touches no shared file.
+ * What the navigation needs of a page before its code is loaded: src/lab/pages/<id>/meta.ts
+ * (its `meta` export), small and loaded with the shell. The page itself (index.ts) is its own
+ * chunk, loaded when the page is opened.
  */
-export interface LabPage {
+export interface PageMeta {
   /** Route: #/<id>?<state>. */
   id: string;
   title: string;
@@ -10,6 +11,18 @@ export interface LabPage {
   order: number;
   /** One or two sentences shown under the title. */
   description: string;
+}
+
+/** A page in the router: its meta, and how to load the rest (a dynamic import: the page's own chunk). */
+export interface PageEntry extends PageMeta {
+  load(): Promise<LabPage>;
+}
+
+/**
+ * A page of the lab. Pages are discovered from src/lab/pages/<id>/index.ts (its
+ * `page` export), so adding one touches no shared file.
+ */
+export interface LabPage extends PageMeta {
   /**
    * The course's notes on what the page shows (docs/notes/*.md), as a URL: the shell links
    * them beside the title. Imported as '…/docs/notes/x.md?url&no-inline', so that Vite serves

@@ -1,6 +1,8 @@
+import './shell.css';
 import { el } from './dom';
 import { isModified, resolveDemoLink, withoutDemo } from './demoLink';
-import type { LabPage, PageContext, Preset } from './page';
+import type { LabPage, PageContext, PageEntry, PageMeta, Preset } from './page';
+import { loadPage } from './pageLoader';
 import { showNotFound, shownAddress } from './notFound';
 import { buildShell, type ShellDom } from './shellDom';
 
@@ -20,7 +22,7 @@ function parseHash(): { id: string; query: URLSearchParams; undecodable?: string
   }
 }
 
-const hashOf = (page: LabPage, q: URLSearchParams) => `#/${page.id}${q.toString() ? `?${q.toString()}` : ''}`;
+const hashOf = (page: PageMeta, q: URLSearchParams) => `#/${page.id}${q.toString() ? `?${q.toString()}` : ''}`;
 
 /** What the frame says above the not-found view (src/lab/core/notFound.ts). */
 const NO_PAGE = { title: 'No such page', description: 'This address names no page of the lab: choose one in the navigation.' } as const;
@@ -50,7 +52,7 @@ function fillPresets(select: HTMLSelectElement, page: LabPage): void {
  * mounts the page with the demo's state and the URL's keys over it. A control change writes
  * back only what differs from the demo, beside `demo=<id>`, so the link stays the demo's.
  */
-export function mountShell(root: HTMLElement, pages: LabPage[]): void {
+export function mountShell(root: HTMLElement, pages: PageEntry[]): void {
   let current: { page: LabPage; preset: Preset | undefined } | null = null;
   const dom = buildShell(root, () => current?.preset && (location.hash = hashOf(current.page, new URLSearchParams({ demo: current.preset.id }))));
   const tabs = new Map<string, HTMLAnchorElement>();
@@ -94,7 +96,7 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     show();
   };
 
-  const setActive = (page: LabPage | null) => {
+  const setActive = (page: PageMeta | null) => {
     for (const [pid, a] of tabs) {
       a.classList.toggle('active', pid === page?.id);
       if (pid === page?.id) a.setAttribute('aria-current', 'page');
@@ -115,16 +117,32 @@ export function mountShell(root: HTMLElement, pages: LabPage[]): void {
     unmount = showNotFound(dom.viewport, pages, problem);
   };
 
+  // Each navigation's number: a page whose code arrives after the user went on is not mounted.
+  let navigation = 0;
   const mount = () => {
     const { id, query, undecodable } = parseHash();
     clear();
+    const seq = ++navigation;
     if (undecodable !== undefined) return notFound(`The address "#/${shownAddress(undecodable)}" does not decode (a broken %-escape), so it names no page.`);
-    const page = id ? pages.find((p) => p.id === id) : pages[0];
-    if (!page) return pages.length ? notFound(`No page "${shownAddress(id)}" in this lab (pages: ${pages.map((p) => p.id).join(', ')}).`) : undefined;
+    const entry = id ? pages.find((p) => p.id === id) : pages[0];
+    if (!entry) return pages.length ? notFound(`No page "${shownAddress(id)}" in this lab (pages: ${pages.map((p) => p.id).join(', ')}).`) : undefined;
+    setActive(entry);
+    dom.title.textContent = entry.title;
+    dom.notes.hidden = true;
+    dom.presetSelect.disabled = true;
+    describe(dom, entry, undefined, false);
+    unmount = loadPage(dom.viewport, entry, (page) => seq === navigation && start(page, query), (problem) => {
+      if (seq !== navigation) return;
+      pageMessages = [problem];
+      show();
+    });
+  };
+
+  /** The page's code is here: its demos, its state from the link, and its mount. */
+  const start = (page: LabPage, query: URLSearchParams) => {
     const link = resolveDemoLink(query, page.presets ?? []);
     shellProblems = link.problems;
     current = { page, preset: link.preset };
-    setActive(page);
     dom.title.textContent = page.title;
     dom.notes.hidden = !page.notes;
     dom.notes.href = page.notes ?? '';

@@ -1,5 +1,5 @@
 import { WebGLRenderer } from 'three';
-import { compilePass, programsReady } from './compilePass';
+import { compilePass, type CompilePass } from './compilePass';
 import { releaseRenderer, watchContext, type ContextWatch } from './glContext';
 import { holdRendered } from './renderedSignal';
 import { createMagnifier, type Magnifier } from './magnifier';
@@ -100,6 +100,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   let compileDue = true;
   let compiling = false;
   let disposed = false;
+  let cancelCompile = () => {};
   const compileFrame = (frame: () => void) => {
     compileDue = false;
     compiling = true;
@@ -114,7 +115,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
       notices.set('compile', null);
       if (redraw && !disposed) for (const r of restored) r();
     };
-    let pass: ReturnType<typeof compilePass>;
+    let pass: CompilePass;
     try {
       pass = compilePass(renderer, frame);
     } catch (e) {
@@ -123,17 +124,25 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     }
     const progress = () => {
       if (finished || disposed) return;
-      const { ready, total } = programsReady(renderer, pass.materials);
-      notices.set('compile', total ? `compiling ${Math.min(ready + 1, total)} of ${total} programs` : null);
+      const { ready, total } = pass.progress();
+      notices.set('compile', total ? `compiling ${Math.min(ready + 1, total)} of ${total} programs` : 'compiling programs');
       setTimeout(progress, 50);
     };
     progress();
     // A lost context never finishes compiling: the pass ends there, and the restore redraws.
-    const stopOnLoss = context.onChange((lost) => lost && end(false));
-    void pass.done.then(() => {
-      stopOnLoss();
-      end(true);
-    });
+    const stopOnLoss = context.onChange((lost) => lost && (pass.cancel(), end(false)));
+    cancelCompile = () => pass.cancel();
+    void pass.done.then(
+      () => {
+        stopOnLoss();
+        end(true);
+      },
+      (e: unknown) => {
+        stopOnLoss();
+        end(false);
+        notices.set('compile-error', `Compiling the programs failed: ${(e as Error).message}`);
+      },
+    );
   };
   // A storm of size changes costs one resize per animation frame, done just before that frame's
   // draw (a resize clears the canvas: done after it, the picture would flash empty).
@@ -200,6 +209,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     },
     dispose() {
       disposed = true;
+      cancelCompile();
       for (const id of frames) cancelAnimationFrame(id);
       frames = new Set();
       observer.disconnect();

@@ -1,6 +1,7 @@
 import './branches.css';
 import { OrthographicCamera, Scene } from 'three';
 import { addSchemaControls, createPanel } from '../../core/controls';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -102,12 +103,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'branches',
-  title: 'Branches',
-  order: 7,
+  ...meta,
   notes,
-  description:
-    "Thinking about shaders: the same little program runs over many pixels in lock-step, so where neighbours disagree about an if, they run both paths. if (x > .5) { big } else { small } against the same picture from built-ins (step, mix), and against a condition on a uniform, with each way's measured cost. On SwiftShader, a CPU that runs pixels in groups, both paths cost wherever a group disagrees.",
   presets,
   schemas: [{ owner: 'Branches page', prefix: '', schema: BRANCHES_PAGE_SCHEMA }],
   mount,

@@ -1,5 +1,6 @@
 import './editor.css';
 import { addSchemaControls, createPanel } from '../../core/controls';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -93,12 +94,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'editor',
-  title: 'Shader editor',
-  order: 9,
+  ...meta,
   notes,
-  description:
-    'Edit the library’s GLSL live, or write your own THREE.ShaderMaterial from the lecture’s template: errors show at their line, uniforms become controls, and the result exports as a module.',
   schemas: [{ owner: 'Shader editor', prefix: '', schema: EDITOR_SCHEMA }],
   mount,
 };

@@ -1,5 +1,6 @@
 import { PHONG_MODEL_SCHEMA } from '../../../index';
 import { addSchemaControls, createPanel } from '../../core/controls';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -92,12 +93,8 @@ function mount(given: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'lighting',
-  title: 'Lighting',
-  order: 1,
+  ...meta,
   notes,
-  description:
-    'The classic local lighting model — emissive + ambient + diffuse + specular — on the sphere test probe, next to three.js’s MeshPhongMaterial under the same lights (three divides by π, normalises its specular and has no ambient colour of its own: ours with brdf ‘three’ is its maths). Side by side on the sphere; View › layout also splits one picture with a divider, or adds a second camera. Drag to orbit.',
   presets,
   schemas: [
     { owner: 'Lighting page', prefix: '', schema: LIGHTING_PAGE_SCHEMA },

@@ -1,5 +1,6 @@
 import './materials.css';
 import { addSchemaControls, createPanel } from '../../core/controls';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -71,12 +72,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'materials',
-  title: 'Materials',
-  order: 6,
+  ...meta,
   notes,
-  description:
-    "What does THREE actually do? One sphere, one light, one colour under a ShaderMaterial (ours), MeshPhongMaterial, MeshStandardMaterial and MeshPhysicalMaterial; the alternative workflow (metalness and roughness against c_s and p); and why normals go through the inverse transpose. three's lights are × π for its materials, which divide by π.",
   presets,
   schemas: [{ owner: 'Materials page', prefix: '', schema: MATERIALS_PAGE_SCHEMA }],
   mount,

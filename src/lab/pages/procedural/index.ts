@@ -1,6 +1,7 @@
 import './procedural.css';
 import { AmbientLight, Color, DirectionalLight, Scene, Vector3 } from 'three';
 import { PATTERN_SCHEMA } from '../../../index';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -111,12 +112,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'procedural',
-  title: 'Procedural',
-  order: 3,
+  ...meta,
   notes,
-  description:
-    'Stripes, checker, grid, dots and rings that stay anti-aliased magnified and minified: step, blur, fwidth, the exact box average and supersampling, side by side, with the error against the ground truth. Drag (or arrow keys) to orbit, wheel or + / − to zoom; drag the divider to compare.',
   presets,
   schemas: [
     { owner: 'Procedural page', prefix: '', schema: PROCEDURAL_PAGE_SCHEMA },

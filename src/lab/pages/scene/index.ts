@@ -1,5 +1,6 @@
 import './scene.css';
 import type { Fog, Group } from 'three';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -86,12 +87,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'scene',
-  title: 'Scene',
-  order: 5,
+  ...meta,
   notes,
-  description:
-    "The drop-in, demonstrated: glTF models (CC0, @pmndrs/assets) under three's five light kinds, with shadows and fog. Left, every mesh with three's MeshPhongMaterial; right, the same meshes converted to ours by convertToPhongModel. Add lights and watch the program counts.",
   presets,
   schemas: [{ owner: 'Scene page', prefix: '', schema: SCENE_PAGE_SCHEMA }],
   mount,

@@ -1,6 +1,7 @@
 import './textures.css';
 import { AmbientLight, Color, DirectionalLight, Scene, type Texture } from 'three';
 import { TextureMaterial, TEXTURE_SCHEMA, type ValuesOf } from '../../../index';
+import { meta } from './meta';
 import type { LabPage, PageContext } from '../../core/page';
 import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
@@ -115,12 +116,8 @@ function mount(given: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'textures',
-  title: 'Textures',
-  order: 2,
+  ...meta,
   notes,
-  description:
-    'Image textures as the lecture explains them: the texture object carries the image, its mip-maps and the sampling parameters; the fragment shader knows how far the next pixel is and picks the level; a bias shifts it. Drag to orbit, drag the divider to compare, drop an image of yours on the view.',
   presets,
   schemas: [
     { owner: 'Textures page', prefix: '', schema: TEXTURES_PAGE_SCHEMA },
