@@ -13,7 +13,7 @@ import { page as teacher } from '../../src/lab/pages/teacher/index';
 
 const BUSY_BOUND_MS = 1000;
 /** Progress lines: the shell's while a page's code loads, the viewport's while programs compile. */
-const PROGRESS = /^loading the .+ page…$|^compiling (\d+ of \d+ )?programs$/;
+const PROGRESS = /^loading the .+ page…$|^compiling (\d+ of \d+ )?programs$|^first draws: \d+ of \d+$/;
 
 /** Before the lab's first script: the longest wait of a 20 ms timer (from a mark on), and every progress line shown. */
 function watch() {

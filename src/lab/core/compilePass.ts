@@ -1,4 +1,5 @@
-import type { Camera, Material, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
+import type { Camera, Material, Object3D, Scene, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
+import { drawOnce } from './drawOnce';
 
 type Program = { isReady(): boolean; getUniforms(): unknown };
 type Renderable = Object3D & { material?: Material | Material[] };
@@ -10,15 +11,28 @@ interface Draw {
   target: WebGLRenderTarget | null;
   /** Each renderable object with the material(s) it had then (a page may swap materials between two draws). */
   items: [Renderable, Material | Material[]][];
+  /** The objects the draw would show (visible, as are all their parents). */
+  shown: Set<Object3D>;
 }
 
 export interface CompilePass {
   /** Resolves once every program the frame would draw with is linked (or the pass was cancelled). */
   done: Promise<void>;
-  /** Programs linked so far, and how many there are (an estimate until the last is reached: materials that turn out to share a program drop out). */
-  progress(): { ready: number; total: number };
+  /**
+   * Programs linked so far, and how many there are (an estimate until the last is reached:
+   * materials that turn out to share a program drop out); then, in the 'draws' phase, objects
+   * drawn once so far, of how many (textures uploaded, in the 'textures' phase between).
+   */
+  progress(): { phase: PassState['phase']; ready: number; total: number };
   /** Stops between two programs (the page went, or the context was lost). */
   cancel(): void;
+}
+
+export interface PassState {
+  phase: 'programs' | 'textures' | 'draws';
+  ready: number;
+  total: number;
+  cancelled: boolean;
 }
 
 /** A task's work before it yields, besides the one program it links. */
@@ -47,7 +61,9 @@ function snapshot(scene: Object3D, camera: Camera, target: WebGLRenderTarget | n
   scene.traverse((o) => {
     if (isRenderable(o)) items.push([o, o.material!]);
   });
-  return { scene, camera, target, items };
+  const shown = new Set<Object3D>();
+  scene.traverseVisible((o) => shown.add(o));
+  return { scene, camera, target, items, shown };
 }
 
 /**
@@ -74,7 +90,7 @@ function compileOne(renderer: WebGLRenderer, draw: Draw, [object, material]: Dra
  * program is queried (getUniforms: three's own first use, with its error report) in the task
  * that made it, and the task yields: no task waits on more than one program.
  */
-async function compileInTasks(renderer: WebGLRenderer, draws: Draw[], state: { ready: number; total: number; cancelled: boolean }): Promise<void> {
+async function compileInTasks(renderer: WebGLRenderer, draws: Draw[], state: PassState): Promise<void> {
   const linked = new Set<Program>();
   const pending = new Set(draws.flatMap((d) => d.items.flatMap(([o, m]) => (Array.isArray(m) ? m : [m]).map((x) => programKey(x, o)))));
   state.total = pending.size;
@@ -105,8 +121,68 @@ async function compileInTasks(renderer: WebGLRenderer, draws: Draw[], state: { r
   }
 }
 
+/** The textures a material draws with: its own texture properties and its uniforms' (a ShaderMaterial's). */
+function texturesOf(m: Material, into: Set<Texture>): void {
+  const found = (v: unknown) => {
+    if ((v as Texture | null)?.isTexture) into.add(v as Texture);
+  };
+  for (const v of Object.values(m)) found(v);
+  const uniforms = (m as Material & { uniforms?: Record<string, { value?: unknown }> }).uniforms;
+  for (const u of Object.values(uniforms ?? {})) (Array.isArray(u?.value) ? u.value : [u?.value]).forEach(found);
+}
+
+/**
+ * Each texture's first upload in its own task (initTexture, then finish): a big image, or one
+ * that makes mipmaps, is paid alone and not inside a draw.
+ */
+async function uploadEach(renderer: WebGLRenderer, draws: Draw[], state: PassState): Promise<void> {
+  const textures = new Set<Texture>();
+  for (const d of draws) for (const [o, m] of d.items) if (d.shown.has(o)) for (const x of Array.isArray(m) ? m : [m]) texturesOf(x, textures);
+  // What three uploads at the next use: a version the GPU does not have yet (three's own test).
+  const fresh = [...textures].filter((t) => !t.isRenderTargetTexture && t.version > 0 && (renderer.properties.get(t) as { __version?: number }).__version !== t.version);
+  Object.assign(state, { phase: 'textures', ready: 0, total: fresh.length });
+  for (const t of fresh) {
+    if (state.cancelled) return;
+    renderer.initTexture(t);
+    renderer.getContext().finish();
+    state.ready++;
+    await nextTask();
+  }
+}
+
+/**
+ * Then each shown object drawn once, alone, into one pixel (drawOnce), as many a task as fit
+ * TASK_BUDGET_MS: what a program's first draw costs besides its link is paid a task at a time.
+ * Objects of one draw that share a program and a geometry layout are drawn once for all.
+ */
+async function drawEachOnce(renderer: WebGLRenderer, draws: Draw[], state: PassState): Promise<void> {
+  const work = draws.flatMap((d) => {
+    const seen = new Set<string>();
+    return d.items
+      .filter(([o, m]) => {
+        if (!d.shown.has(o)) return false;
+        const key = [(Array.isArray(m) ? m : [m]).map((x) => programKey(x, o)).join(','), Object.keys((o as Object3D & { geometry?: { attributes: object } }).geometry?.attributes ?? {}).join(','), o.castShadow].join(' ');
+        if (seen.has(key)) return false;
+        seen.add(key);
+        return true;
+      })
+      .map(([o]) => [d, o] as const);
+  });
+  Object.assign(state, { phase: 'draws', ready: 0, total: work.length });
+  let started = performance.now();
+  for (const [draw, object] of work) {
+    if (state.cancelled) return;
+    drawOnce(renderer, draw, object);
+    state.ready++;
+    if (performance.now() - started > TASK_BUDGET_MS) {
+      await nextTask();
+      started = performance.now();
+    }
+  }
+}
+
 /** With the extension: three's compileAsync, the browser links off the main thread. */
-function compileInParallel(renderer: WebGLRenderer, draws: Draw[], state: { ready: number; total: number }): Promise<void> {
+function compileInParallel(renderer: WebGLRenderer, draws: Draw[], state: PassState): Promise<void> {
   const materials = new Set<Material>();
   const waits = draws.map((d) => {
     const before = renderer.getRenderTarget();
@@ -151,12 +227,15 @@ export function compilePass(renderer: WebGLRenderer, frame: () => void): Compile
   } finally {
     renderer.render = render;
   }
-  const state = { ready: 0, total: 0, cancelled: false };
+  const state: PassState = { phase: 'programs', ready: 0, total: 0, cancelled: false };
   const parallel = renderer.extensions.has('KHR_parallel_shader_compile');
-  const done = nextTask().then(() => (parallel ? compileInParallel(renderer, draws, state) : compileInTasks(renderer, draws, state)));
+  const done = nextTask()
+    .then(() => (parallel ? compileInParallel(renderer, draws, state) : compileInTasks(renderer, draws, state)))
+    .then(() => uploadEach(renderer, draws, state))
+    .then(() => drawEachOnce(renderer, draws, state));
   return {
     done,
-    progress: () => ({ ready: state.ready, total: state.total }),
+    progress: () => ({ phase: state.phase, ready: state.ready, total: state.total }),
     cancel() {
       state.cancelled = true;
     },

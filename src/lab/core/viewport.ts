@@ -77,9 +77,15 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   tools.setAttribute('role', 'toolbar');
   tools.setAttribute('aria-label', 'View');
   host.append(canvas, tools);
-  const renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? true, preserveDrawingBuffer: true });
   const pixelRatio = Math.min(window.devicePixelRatio, 2);
-  renderer.setPixelRatio(pixelRatio);
+  // The canvas has its final size before the context exists: a resize of a live context is a
+  // sync reallocation (200–500 ms on SwiftShader), writing the same size again costs nothing.
+  const first = { width: Math.max(1, host.clientWidth), height: Math.max(1, host.clientHeight) };
+  canvas.width = Math.floor(first.width * pixelRatio);
+  canvas.height = Math.floor(first.height * pixelRatio);
+  const renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? true, preserveDrawingBuffer: true });
+  // Not setPixelRatio: it would write the canvas's size times the ratio first.
+  renderer.setDrawingBufferSize(first.width, first.height, pixelRatio);
   const listeners: ((w: number, h: number) => void)[] = [];
   const before: (() => void)[] = [];
   const restored: (() => void)[] = [];
@@ -124,8 +130,9 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     }
     const progress = () => {
       if (finished || disposed) return;
-      const { ready, total } = pass.progress();
-      notices.set('compile', total ? `compiling ${Math.min(ready + 1, total)} of ${total} programs` : 'compiling programs');
+      const { phase, ready, total } = pass.progress();
+      const step = Math.min(ready + 1, total);
+      notices.set('compile', !total ? 'compiling programs' : phase === 'programs' ? `compiling ${step} of ${total} programs` : phase === 'textures' ? `uploading ${step} of ${total} textures` : `first draws: ${step} of ${total}`);
       setTimeout(progress, 50);
     };
     progress();
