@@ -11,6 +11,11 @@ export interface PageMeta {
   order: number;
   /** One or two sentences shown under the title. */
   description: string;
+  /**
+   * The page draws in the lab's viewport itself (createViewport(ctx.viewport)), with this
+   * antialias: the shell makes its WebGL context while the page's code loads (spareView.ts).
+   */
+  view?: { antialias: boolean };
 }
 
 /** A page in the router: its meta, and how to load the rest (a dynamic import: the page's own chunk). */

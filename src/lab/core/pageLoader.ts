@@ -1,5 +1,8 @@
 import { el } from './dom';
 import type { LabPage, PageEntry } from './page';
+import { prepareSpare } from './spareView';
+
+const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
 /**
  * Loads a page's code (its own chunk) with a line that says so in the viewport (role=status),
@@ -11,7 +14,13 @@ export function loadPage(viewport: HTMLElement, entry: PageEntry, loaded: (page:
   line.setAttribute('role', 'status');
   viewport.append(line);
   let cancelled = false;
-  entry.load().then(
+  // The page's WebGL context in a task of its own while the code loads, and the mount in the
+  // next one: three long sync steps, never two in one task.
+  const view = entry.view;
+  const spare = view ? nextTask().then(() => cancelled || prepareSpare(viewport, view.antialias, Math.min(window.devicePixelRatio, 2))) : null;
+  Promise.all([entry.load(), spare])
+    .then(async ([page]) => (spare && (await nextTask()), page))
+    .then(
     (page) => {
       line.remove();
       if (cancelled) return;

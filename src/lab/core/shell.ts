@@ -3,6 +3,7 @@ import { el } from './dom';
 import { isModified, resolveDemoLink, withoutDemo } from './demoLink';
 import type { LabPage, PageContext, PageEntry, PageMeta, Preset } from './page';
 import { loadPage } from './pageLoader';
+import { releaseSpare } from './spareView';
 import { showNotFound, shownAddress } from './notFound';
 import { buildShell, type ShellDom } from './shellDom';
 
@@ -87,6 +88,7 @@ export function mountShell(root: HTMLElement, pages: PageEntry[]): void {
   const clear = () => {
     unmount?.();
     unmount = null;
+    releaseSpare();
     current = null;
     dom.viewport.replaceChildren();
     dom.panel.replaceChildren();

@@ -2,6 +2,7 @@ import { WebGLRenderer } from 'three';
 import { compilePass, type CompilePass } from './compilePass';
 import { releaseRenderer, watchContext, type ContextWatch } from './glContext';
 import { holdRendered } from './renderedSignal';
+import { takeSpare } from './spareView';
 import { createMagnifier, type Magnifier } from './magnifier';
 import './view.css';
 
@@ -65,7 +66,18 @@ function noticeBox(host: HTMLElement) {
 
 /** A canvas that fills `host` and keeps its renderer sized to it, with the viewport's toolbar. */
 export function createViewport(host: HTMLElement, options: { antialias?: boolean } = {}): Viewport {
-  const canvas = document.createElement('canvas');
+  const pixelRatio = Math.min(window.devicePixelRatio, 2);
+  // A context made while the page's code loaded (spareView.ts), when it fits; else one made now.
+  // The canvas has its final size before the context exists: a resize of a live context is a
+  // sync reallocation (200–500 ms on SwiftShader), writing the same size again costs nothing.
+  const first = { width: Math.max(1, host.clientWidth), height: Math.max(1, host.clientHeight) };
+  const antialias = options.antialias ?? true;
+  const made = takeSpare(host, antialias, Math.floor(first.width * pixelRatio), Math.floor(first.height * pixelRatio));
+  const canvas = made?.canvas ?? document.createElement('canvas');
+  if (!made) {
+    canvas.width = Math.floor(first.width * pixelRatio);
+    canvas.height = Math.floor(first.height * pixelRatio);
+  }
   canvas.className = 'lab-canvas';
   // The CSS size is the host's whatever the drawing buffer's resolution (the magnifier draws fewer pixels).
   Object.assign(canvas.style, { width: '100%', height: '100%', display: 'block' });
@@ -77,13 +89,9 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   tools.setAttribute('role', 'toolbar');
   tools.setAttribute('aria-label', 'View');
   host.append(canvas, tools);
-  const pixelRatio = Math.min(window.devicePixelRatio, 2);
-  // The canvas has its final size before the context exists: a resize of a live context is a
-  // sync reallocation (200–500 ms on SwiftShader), writing the same size again costs nothing.
-  const first = { width: Math.max(1, host.clientWidth), height: Math.max(1, host.clientHeight) };
-  canvas.width = Math.floor(first.width * pixelRatio);
-  canvas.height = Math.floor(first.height * pixelRatio);
-  const renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? true, preserveDrawingBuffer: true });
+  const renderer = new WebGLRenderer({ canvas, context: made?.gl, antialias, preserveDrawingBuffer: true });
+  // Given a context, three takes its alpha (true) for the clear's: opaque, as when it makes its own.
+  if (made) renderer.setClearAlpha(1);
   // Not setPixelRatio: it would write the canvas's size times the ratio first.
   renderer.setDrawingBufferSize(first.width, first.height, pixelRatio);
   const listeners: ((w: number, h: number) => void)[] = [];

@@ -6,4 +6,5 @@ export const meta: PageMeta = {
   title: 'Procedural',
   order: 3,
   description: 'Stripes, checker, grid, dots and rings that stay anti-aliased magnified and minified: step, blur, fwidth, the exact box average and supersampling, side by side, with the error against the ground truth. Drag (or arrow keys) to orbit, wheel or + / − to zoom; drag the divider to compare.',
+  view: { antialias: false },
 };
