@@ -1,12 +1,6 @@
-import { Vector4, type Camera, type Material, type Object3D, type WebGLRenderer, type WebGLRenderTarget } from 'three';
+import { Vector4, type Object3D, type WebGLRenderer } from 'three';
+import { materialsOf, nextTask, programKey, TASK_BUDGET_MS, type Draw, type PassState } from './passDraws';
 
-export interface OneDraw {
-  scene: Object3D;
-  camera: Camera;
-  target: WebGLRenderTarget | null;
-  items: [Object3D & { material?: Material | Material[] }, Material | Material[]][];
-  shown: Set<Object3D>;
-}
 
 /**
  * Draws `only` (with the material it had at the recorded draw) and nothing else of the draw's
@@ -15,7 +9,7 @@ export interface OneDraw {
  * shadow pass's own programs): made here, object by object, a task at a time, the page's first
  * real frame finds it done. Every state it touches is put back before it returns.
  */
-export function drawOnce(renderer: WebGLRenderer, draw: OneDraw, only: Object3D): void {
+export function drawOnce(renderer: WebGLRenderer, draw: Draw, only: Object3D): void {
   const saved = draw.items.map(([o]) => [o, o.visible, o.material] as const);
   const target = draw.target;
   const before = renderer.getRenderTarget();
@@ -55,3 +49,35 @@ export function drawOnce(renderer: WebGLRenderer, draw: OneDraw, only: Object3D)
     renderer.shadowMap.needsUpdate = shadowsDue;
   }
 }
+
+/**
+ * Then each shown object drawn once, alone, into one pixel (drawOnce), as many a task as fit
+ * TASK_BUDGET_MS: what a program's first draw costs besides its link is paid a task at a time.
+ * Objects of one draw that share a program and a geometry layout are drawn once for all.
+ */
+export async function drawEachOnce(renderer: WebGLRenderer, draws: Draw[], state: PassState): Promise<void> {
+  const work = draws.flatMap((d) => {
+    const seen = new Set<string>();
+    return d.items
+      .filter(([o, m]) => {
+        if (!d.shown.has(o)) return false;
+        const key = [materialsOf(m).map((x) => programKey(x, o)).join(','), Object.keys((o as Object3D & { geometry?: { attributes: object } }).geometry?.attributes ?? {}).join(','), o.castShadow].join(' ');
+        if (seen.has(key)) return false;
+        seen.add(key);
+        return true;
+      })
+      .map(([o]) => [d, o] as const);
+  });
+  Object.assign(state, { phase: 'draws', ready: 0, total: work.length });
+  let started = performance.now();
+  for (const [draw, object] of work) {
+    if (state.cancelled) return;
+    drawOnce(renderer, draw, object);
+    state.ready++;
+    if (performance.now() - started > TASK_BUDGET_MS) {
+      await nextTask();
+      started = performance.now();
+    }
+  }
+}
+
