@@ -1,7 +1,8 @@
 import { WebGLRenderer } from 'three';
-import { compilePass, programsReady } from './compilePass';
+import { compilePass, type CompilePass } from './compilePass';
 import { releaseRenderer, watchContext, type ContextWatch } from './glContext';
 import { holdRendered } from './renderedSignal';
+import { takeSpare } from './spareView';
 import { createMagnifier, type Magnifier } from './magnifier';
 import './view.css';
 
@@ -65,7 +66,18 @@ function noticeBox(host: HTMLElement) {
 
 /** A canvas that fills `host` and keeps its renderer sized to it, with the viewport's toolbar. */
 export function createViewport(host: HTMLElement, options: { antialias?: boolean } = {}): Viewport {
-  const canvas = document.createElement('canvas');
+  const pixelRatio = Math.min(window.devicePixelRatio, 2);
+  // A context made while the page's code loaded (spareView.ts), when it fits; else one made now.
+  // The canvas has its final size before the context exists: a resize of a live context is a
+  // sync reallocation (200–500 ms on SwiftShader), writing the same size again costs nothing.
+  const first = { width: Math.max(1, host.clientWidth), height: Math.max(1, host.clientHeight) };
+  const antialias = options.antialias ?? true;
+  const made = takeSpare(host, antialias, Math.floor(first.width * pixelRatio), Math.floor(first.height * pixelRatio));
+  const canvas = made?.canvas ?? document.createElement('canvas');
+  if (!made) {
+    canvas.width = Math.floor(first.width * pixelRatio);
+    canvas.height = Math.floor(first.height * pixelRatio);
+  }
   canvas.className = 'lab-canvas';
   // The CSS size is the host's whatever the drawing buffer's resolution (the magnifier draws fewer pixels).
   Object.assign(canvas.style, { width: '100%', height: '100%', display: 'block' });
@@ -77,9 +89,11 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   tools.setAttribute('role', 'toolbar');
   tools.setAttribute('aria-label', 'View');
   host.append(canvas, tools);
-  const renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? true, preserveDrawingBuffer: true });
-  const pixelRatio = Math.min(window.devicePixelRatio, 2);
-  renderer.setPixelRatio(pixelRatio);
+  const renderer = new WebGLRenderer({ canvas, context: made?.gl, antialias, preserveDrawingBuffer: true });
+  // Given a context, three takes its alpha (true) for the clear's: opaque, as when it makes its own.
+  if (made) renderer.setClearAlpha(1);
+  // Not setPixelRatio: it would write the canvas's size times the ratio first.
+  renderer.setDrawingBufferSize(first.width, first.height, pixelRatio);
   const listeners: ((w: number, h: number) => void)[] = [];
   const before: (() => void)[] = [];
   const restored: (() => void)[] = [];
@@ -100,6 +114,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
   let compileDue = true;
   let compiling = false;
   let disposed = false;
+  let cancelCompile = () => {};
   const compileFrame = (frame: () => void) => {
     compileDue = false;
     compiling = true;
@@ -114,7 +129,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
       notices.set('compile', null);
       if (redraw && !disposed) for (const r of restored) r();
     };
-    let pass: ReturnType<typeof compilePass>;
+    let pass: CompilePass;
     try {
       pass = compilePass(renderer, frame);
     } catch (e) {
@@ -123,17 +138,26 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     }
     const progress = () => {
       if (finished || disposed) return;
-      const { ready, total } = programsReady(renderer, pass.materials);
-      notices.set('compile', total ? `compiling ${Math.min(ready + 1, total)} of ${total} programs` : null);
+      const { phase, ready, total } = pass.progress();
+      const step = Math.min(ready + 1, total);
+      notices.set('compile', !total ? 'compiling programs' : phase === 'programs' ? `compiling ${step} of ${total} programs` : phase === 'textures' ? `uploading ${step} of ${total} textures` : `first draws: ${step} of ${total}`);
       setTimeout(progress, 50);
     };
     progress();
     // A lost context never finishes compiling: the pass ends there, and the restore redraws.
-    const stopOnLoss = context.onChange((lost) => lost && end(false));
-    void pass.done.then(() => {
-      stopOnLoss();
-      end(true);
-    });
+    const stopOnLoss = context.onChange((lost) => lost && (pass.cancel(), end(false)));
+    cancelCompile = () => pass.cancel();
+    void pass.done.then(
+      () => {
+        stopOnLoss();
+        end(true);
+      },
+      (e: unknown) => {
+        stopOnLoss();
+        end(false);
+        notices.set('compile-error', `Compiling the programs failed: ${(e as Error).message}`);
+      },
+    );
   };
   // A storm of size changes costs one resize per animation frame, done just before that frame's
   // draw (a resize clears the canvas: done after it, the picture would flash empty).
@@ -200,6 +224,7 @@ export function createViewport(host: HTMLElement, options: { antialias?: boolean
     },
     dispose() {
       disposed = true;
+      cancelCompile();
       for (const id of frames) cancelAnimationFrame(id);
       frames = new Set();
       observer.disconnect();
