@@ -1,5 +1,4 @@
 import './style.css';
-import { COURSE_PAGES } from './core/coursePages';
 import { pageEntries } from './core/pageEntries';
 import type { LabPage, PageMeta } from './core/page';
 import { mountShell } from './core/shell';
@@ -9,4 +8,4 @@ import { mountShell } from './core/shell';
 const metas = import.meta.glob<PageMeta>('./pages/*/meta.ts', { eager: true, import: 'meta' });
 const loaders = import.meta.glob<LabPage>('./pages/*/index.ts', { import: 'page' });
 
-mountShell(document.getElementById('lab')!, pageEntries(metas, loaders, COURSE_PAGES));
+mountShell(document.getElementById('lab')!, pageEntries(metas, loaders));

@@ -3,13 +3,9 @@
 // timer never waits more than 1 s (the busy-machine bound; the 300 ms quiet target is measured
 // by `npm run bench -- mount`, not here), shows a progress line that ends, and draws
 // (document.body.dataset.rendered). A storm of 200 size changes in one frame on the Scene page
-// costs at most one resize and one frame's draws per animation frame. The navigation's entries
-// for the course pages (core/coursePages.ts) are the pages' own.
+// costs at most one resize and one frame's draws per animation frame.
 import { afterAll, describe, expect, it } from 'vitest';
 import { answers, frames, go, openTab, PAGE_IDS, renders, VIEW_PAGES, type LabTab } from './robustLab';
-import { COURSE_PAGES } from '../../src/lab/core/coursePages';
-import { page as exercises } from '../../src/lab/pages/exercises/index';
-import { page as teacher } from '../../src/lab/pages/teacher/index';
 
 const BUSY_BOUND_MS = 1000;
 /** Progress lines: the shell's while a page's code loads, the viewport's while programs compile. */
@@ -148,14 +144,5 @@ describe('a storm of size changes on the Scene page', () => {
     expect(Math.max(...storm.map(([d]) => d)), `draws per frame in the storm (steady: ${steady})`).toBeLessThanOrEqual(steady);
     expect(Math.max(...storm.map(([, r]) => r)), 'drawing-buffer resizes per frame').toBeLessThanOrEqual(1);
     expect(tab.errors).toEqual([]);
-  });
-});
-
-describe('the navigation entries of the course pages', () => {
-  it('are the pages’ own id, title, order and description', () => {
-    for (const p of [exercises, teacher]) {
-      const entry = COURSE_PAGES.find((m) => m.id === p.id);
-      expect(entry, p.id).toEqual({ id: p.id, title: p.title, order: p.order, description: p.description });
-    }
   });
 });

@@ -5,9 +5,9 @@ import type { LabPage, PageEntry, PageMeta } from './page';
  * dynamic import, so each page is a chunk of its own and a first load fetches only the shell
  * and the page it opens). Keys are the glob's paths, './pages/<id>/meta.ts' and '…/index.ts'.
  */
-export function pageEntries(metas: Record<string, PageMeta>, loaders: Record<string, () => Promise<LabPage>>, extra: readonly PageMeta[] = []): PageEntry[] {
+export function pageEntries(metas: Record<string, PageMeta>, loaders: Record<string, () => Promise<LabPage>>): PageEntry[] {
   const byId = new Map<string, PageMeta>();
-  for (const m of [...extra, ...Object.values(metas)]) byId.set(m.id, m);
+  for (const m of Object.values(metas)) byId.set(m.id, m);
   const entries: PageEntry[] = [];
   for (const [path, load] of Object.entries(loaders)) {
     const id = /\/pages\/([^/]+)\/index\.ts$/.exec(path)?.[1];

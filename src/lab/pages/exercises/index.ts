@@ -8,6 +8,7 @@ import { EXERCISES_SCHEMA } from './state';
 import { el } from './ui';
 // The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
 import notes from '../../../../docs/notes/README.md?url&no-inline';
+import { meta } from './meta';
 
 /** The page's signals: document.body.dataset.rendered = 'exercises' once a verdict is shown; dataset.graded = '<exercise>:pass|fail|error' after each check (the code lives in src/course; this page is its user interface). */
 export const RENDERED_SIGNAL = 'exercises';
@@ -40,11 +41,8 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'exercises',
-  title: 'Exercises',
-  order: 8,
+  ...meta,
   notes,
-  description: 'Write the lecture’s shaders yourself, or a teacher’s set of exercises loaded from a file: each is graded over several views, with a heat map of where yours differs and what the mistake looks like, and your results can be exported.',
   schemas: [{ owner: 'Exercises page', prefix: '', schema: EXERCISES_SCHEMA }],
   mount,
 };

@@ -7,6 +7,7 @@ import type { Schema } from '../../../params/schema';
 import { parseResults, RESULTS_FILE_NAME, RESULTS_FORMAT } from '../../../course/resultsFormat';
 import { acceptDrops, readFiles, type DroppedFile } from './files';
 import { resultsTable, type StudentResults } from './table';
+import { meta } from './meta';
 
 /** The page's "rendered" signal: raised once its (empty) table is on the page. */
 export const RENDERED_SIGNAL = 'teacher';
@@ -96,10 +97,7 @@ function mount(ctx: PageContext): () => void {
 }
 
 export const page: LabPage = {
-  id: 'teacher',
-  title: 'Teacher',
-  order: 10,
-  description: "A teacher's view of the class: load the result files the students exported from the Exercises page and see, exercise by exercise, who passed, who failed and who has not tried, with the number of attempts.",
+  ...meta,
   schemas: [{ owner: 'Teacher page', prefix: '', schema: TEACHER_SCHEMA }],
   mount,
 };
