@@ -71,9 +71,17 @@ export function compileVariant(job: Omit<Job, 'entry'>): VariantEntry {
   return entry;
 }
 
+// With parallel compiling every job only starts a compile: all of them now. Without it each
+// job blocks while its program links and warms up, so one job a task, the page answering
+// between them (a scene of many materials would otherwise block for all of them at once).
 function runQueue(): void {
   scheduled = false;
-  for (const job of queue.splice(0)) startJob(job);
+  const parallel = queue.length > 0 && compilesInParallel(queue[0].renderer);
+  for (const job of queue.splice(0, parallel ? queue.length : 1)) startJob(job);
+  if (queue.length > 0) {
+    scheduled = true;
+    setTimeout(runQueue, 0);
+  }
 }
 
 function startJob({ host, programs: defines, key, entry, renderer, scene, camera, objects, target }: Job): void {
