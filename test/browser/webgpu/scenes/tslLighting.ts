@@ -2,7 +2,7 @@
 // are texels of float textures (one texture per input slot), its output is written into a float
 // target with i itself in alpha, so the Node side maps results back whatever the backend's
 // row order.
-import { DataTexture, FloatType, NearestFilter, RGBAFormat } from 'three';
+import { DataTexture, FloatType, NearestFilter, RGBAFormat, type Scene } from 'three';
 import { MeshBasicNodeMaterial, QuadMesh, RenderTarget, type Node } from 'three/webgpu';
 import { Fn, float, ivec2, mat3, mat4, screenCoordinate, textureLoad, vec3, vec4 } from 'three/tsl';
 import * as sl from '../../../../src/tsl';
@@ -31,6 +31,18 @@ function packedSums(a: Node[], o: sl.SlPhongOptions) {
 const PHONG_LIGHT: Kind[] = ['vec3', 'vec3', 'vec3', 'vec3', 'float'];
 // position, colorCutoff, spot, then p, n, e, shininess
 const PACKED: Kind[] = ['vec4', 'vec4', 'vec4', 'vec3', 'vec3', 'vec3', 'float'];
+function shapedSums(shape: number, a: Node[], o: sl.SlPhongOptions) {
+  const sums = { diffuse: vec3(0).toVar(), specular: vec3(0).toVar() };
+  const v4 = (k: number) => a[k] as Node<'vec4'>;
+  sl.slPhongShapedLight(sums, shape, v4(0), v4(1), v4(2), 1, a[3] as V3, a[4] as V3, a[5] as V3, a[6] as F, o);
+  return sums;
+}
+/** slPhongShapedLight for every shape lightShape may give (kind 3 is none), as 'slPhongShapedLight:<shape>.<part>'. */
+const SHAPED: Record<string, Case> = {};
+for (let shape = 0; shape < 32; shape++) {
+  if ((shape & 3) === 3) continue;
+  for (const part of ['diffuse', 'specular'] as const) SHAPED[`slPhongShapedLight:${shape}.${part}`] = { args: PACKED, out: (a) => shapedSums(shape, a, classic('blinn'))[part] };
+}
 
 /** Each function by the name the test asks for; variants chosen at build time carry a suffix. */
 export const TSL_LIGHTING_CASES: Record<string, Case> = {
@@ -54,6 +66,8 @@ export const TSL_LIGHTING_CASES: Record<string, Case> = {
   'slPhongLight:phongTwoSided.specular': { args: PHONG_LIGHT, out: (a) => lightSums(a, classic('phong', true)).specular },
   'slPhongPackedLight:blinn.diffuse': { args: PACKED, out: (a) => packedSums(a, classic('blinn')).diffuse },
   'slPhongPackedLight:blinn.specular': { args: PACKED, out: (a) => packedSums(a, classic('blinn')).specular },
+  slCutoffWindow: { args: ['float'], out: (a) => sl.slCutoffWindow(a[0] as F) },
+  ...SHAPED,
 };
 
 const SLOTS: Record<Kind, number> = { float: 1, vec3: 1, vec4: 1, mat3: 3 };
@@ -61,9 +75,10 @@ const WIDTH = 64;
 
 /**
  * Evaluates case `name` for `count` inputs. `slots[k]` holds input slot k's texels (4 floats a
- * case); a float input reads x, a vec3 xyz, a vec4 the texel, a mat3 three slots of columns. Returns the outputs as 4 floats a case (xyz the result, w unused) and the backend.
+ * case); a float input reads x, a vec3 xyz, a vec4 the texel, a mat3 three slots of columns. Returns the outputs as 4 floats a case (xyz the result, w unused), the backend and,
+ * with `shader`, the generated fragment shader.
  */
-export async function evalTslLighting(args: { backend: Backend; name: string; count: number; slots: number[][] }) {
+export async function evalTslLighting(args: { backend: Backend; name: string; count: number; slots: number[][]; shader?: boolean }) {
   const c = TSL_LIGHTING_CASES[args.name];
   if (!c) throw new Error(`no TSL case ${args.name}`);
   const height = Math.ceil(args.count / WIDTH);
@@ -96,6 +111,9 @@ export async function evalTslLighting(args: { backend: Backend; name: string; co
   const quad = new QuadMesh(material);
   r.setRenderTarget(target);
   quad.render(r);
+  // the generated fragment shader, for tests of what a build-time choice leaves in it; the quad is
+  // its own scene, as QuadMesh.render() passes it (three's typings want a Scene)
+  const fragmentShader = args.shader ? (await r.debug.getShaderAsync(quad as unknown as Scene, quad.camera, quad)).fragmentShader : undefined;
   r.setRenderTarget(null);
   const pixels = (await r.readRenderTargetPixelsAsync(target, 0, 0, WIDTH, height)) as Float32Array;
   const values = new Array<number>(args.count * 4).fill(NaN);
@@ -106,5 +124,5 @@ export async function evalTslLighting(args: { backend: Backend; name: string; co
   target.dispose();
   material.dispose();
   for (const t of textures) t.dispose();
-  return { values, webgpu: (r.backend as unknown as { isWebGPUBackend?: boolean }).isWebGPUBackend === true };
+  return { values, fragmentShader, webgpu: (r.backend as unknown as { isWebGPUBackend?: boolean }).isWebGPUBackend === true };
 }
