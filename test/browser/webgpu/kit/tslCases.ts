@@ -70,8 +70,9 @@ function packedLight(r: Rand): { L: PackedLight; p: Vec3 } {
   const invCutoff = r() < 0.5 ? 0 : f(1 / range(r, d * 0.8, d * 3));
   const decay = range(r, 0, 2.5);
   if (kind === 1) return { L: { position: v4(position, decay), colorCutoff: v4(c, invCutoff), spot: [0, 0, 0, 1] }, p };
-  // the axis near the direction to the point, so that the cone's edge is crossed
-  const axis = unit(r).map((x, i) => -dir[i] + 0.4 * x);
+  // the axis near the direction from the point to the light (a spot's axis points from its
+  // target back to it, as dot(l, axis) reads it), so that the cone's edge is crossed
+  const axis = unit(r).map((x, i) => dir[i] + 0.4 * x);
   const len = Math.hypot(...axis);
   const coneCos = range(r, 0.5, 0.95);
   const scale = f(1 / range(r, 0.01, 0.2));
