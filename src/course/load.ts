@@ -1,4 +1,5 @@
 import type { ExerciseSet } from './format';
+import { readUpTo } from './guard/sourceSize';
 import { parseSet } from './validate';
 
 // A teacher's set, from a URL (fetched) or a file the student picked or dropped. Every
@@ -25,26 +26,8 @@ export function fromText(textOfFile: string, source: string): Loaded {
  */
 async function readLimited(response: Response, limit: number): Promise<string | null> {
   if (!response.body) return '';
-  const reader = response.body.getReader();
-  const chunks: Uint8Array[] = [];
-  let size = 0;
-  for (;;) {
-    const { done, value } = await reader.read();
-    if (done) break;
-    size += value.length;
-    if (size > limit) {
-      await reader.cancel();
-      return null;
-    }
-    chunks.push(value);
-  }
-  const all = new Uint8Array(size);
-  let at = 0;
-  for (const c of chunks) {
-    all.set(c, at);
-    at += c.length;
-  }
-  return new TextDecoder().decode(all);
+  const bytes = await readUpTo(response.body.getReader(), limit);
+  return bytes && new TextDecoder().decode(bytes);
 }
 
 /** `url` relative to the page (`base`) or absolute, http(s) only. */

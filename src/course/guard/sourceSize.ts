@@ -17,11 +17,10 @@ export function checkSourceSize(what: string, text: string, limit = MAX_SOURCE_C
 export class InflateLimitError extends Error {}
 
 /**
- * Inflates `bytes` (deflate-raw by default) and stops as soon as the output passes `limit`
- * bytes: throws InflateLimitError saying so, without inflating the rest.
+ * A stream's bytes, read only up to `limit`: null as soon as it passes it (the reader is
+ * cancelled, the rest never read).
  */
-export async function inflateLimited(bytes: Uint8Array, limit = MAX_INFLATED_BYTES, format: CompressionFormat = 'deflate-raw'): Promise<Uint8Array> {
-  const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(new DecompressionStream(format)).getReader();
+export async function readUpTo(reader: ReadableStreamDefaultReader<Uint8Array>, limit: number): Promise<Uint8Array | null> {
   const chunks: Uint8Array[] = [];
   let size = 0;
   for (;;) {
@@ -30,7 +29,7 @@ export async function inflateLimited(bytes: Uint8Array, limit = MAX_INFLATED_BYT
     size += value.length;
     if (size > limit) {
       await reader.cancel();
-      throw new InflateLimitError(`it inflates to more than ${kB(limit)} (the most a shared exercise may hold); ${kB(bytes.length)} compressed`);
+      return null;
     }
     chunks.push(value);
   }
@@ -40,5 +39,15 @@ export async function inflateLimited(bytes: Uint8Array, limit = MAX_INFLATED_BYT
     out.set(c, at);
     at += c.length;
   }
+  return out;
+}
+
+/**
+ * Inflates `bytes` (deflate-raw by default) and stops as soon as the output passes `limit`
+ * bytes: throws InflateLimitError saying so, without inflating the rest.
+ */
+export async function inflateLimited(bytes: Uint8Array, limit = MAX_INFLATED_BYTES, format: CompressionFormat = 'deflate-raw'): Promise<Uint8Array> {
+  const out = await readUpTo(new Blob([bytes as BlobPart]).stream().pipeThrough(new DecompressionStream(format)).getReader(), limit);
+  if (!out) throw new InflateLimitError(`it inflates to more than ${kB(limit)} (the most a shared exercise may hold); ${kB(bytes.length)} compressed`);
   return out;
 }
