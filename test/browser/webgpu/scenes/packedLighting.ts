@@ -1,28 +1,15 @@
 // PackedLighting against three's own lighting on WebGPURenderer: how many node-material builds a
 // sequence of light changes costs (ours, three's lit, three's unlit material in one scene), and
 // the pixels of each step.
-import { Color, DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry, type Light } from 'three';
-import { Lighting, MeshBasicNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial, NodeMaterial, WebGPURenderer } from 'three/webgpu';
+import { DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry } from 'three';
+import { Lighting, WebGPURenderer } from 'three/webgpu';
 import { PackedLighting } from '../../../../src/webgpu/PackedLighting';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
-import { buildLightingScene, type LightingSceneSpec } from '../../../shared/lightingScene';
+import type { LightingSceneSpec } from '../../../shared/lightingScene';
 import type { EncodedPixels } from '../../../../tools/page/gl';
 import type { Backend } from '../gpu';
+import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../lightSequence';
 import { renderCanvas } from '../readCanvas';
-
-// Every node material build, by material type: NodeMaterial.build runs once per render object built.
-const builds = new Map<string, number>();
-let counting = false;
-function countBuilds(): void {
-  if (counting) return;
-  counting = true;
-  const build = NodeMaterial.prototype.build;
-  NodeMaterial.prototype.build = function (this: NodeMaterial, builder) {
-    builds.set(this.type, (builds.get(this.type) ?? 0) + 1);
-    return build.call(this, builder);
-  };
-}
-const totalBuilds = () => [...builds.values()].reduce((a, b) => a + b, 0);
 
 const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
 
@@ -39,28 +26,6 @@ async function freshRenderer(backend: Backend, size: number, lighting: 'packed' 
   return r;
 }
 
-/** The light changes, in order: each a name and what it does to the scene's lights. */
-function steps(scene: import('three').Scene, lights: Light[]): [string, () => void][] {
-  const point = new PointLight(0xff2200, 4, 10, 2);
-  point.position.set(-1.5, 1.5, 2);
-  const spot = new SpotLight(0x2266ff, 12, 0, 0.4, 0.3, 1.5);
-  spot.position.set(1.5, 1.5, 2.5);
-  const sun = new DirectionalLight(0xffeecc, 0.7);
-  sun.position.set(-3, 2, 4);
-  const first = lights.find((l) => (l as DirectionalLight).isDirectionalLight)!;
-  return [
-    ['add a point light', () => scene.add(point)],
-    ['add a spot light', () => scene.add(spot, spot.target)],
-    ['hide the directional light', () => void (first.visible = false)],
-    ['show it again', () => void (first.visible = true)],
-    ['recolour the point light', () => void point.color.set(0x22ff44)],
-    ['dim the spot light', () => void (spot.intensity = 3)],
-    ['remove the point light', () => void scene.remove(point)],
-    ['add a second directional light', () => scene.add(sun)],
-    ['remove every light', () => scene.remove(...scene.children.filter((o) => (o as Light).isLight))],
-  ];
-}
-
 /**
  * Runs the light sequence on a scene of four spheres (PhongModelNodeMaterial, MeshPhongNodeMaterial,
  * MeshStandardNodeMaterial, MeshBasicNodeMaterial); returns the builds after the first frame and those each step added,
@@ -69,16 +34,7 @@ function steps(scene: import('three').Scene, lights: Light[]): [string, () => vo
 export async function lightSequence(args: { backend: Backend; lighting: 'packed' | 'three'; spec: LightingSceneSpec }) {
   countBuilds();
   const r = await freshRenderer(args.backend, args.spec.size, args.lighting);
-  const ours = new PhongModelNodeMaterial({ ...args.spec.material, diffuse: 0xc8743a });
-  const { scene, camera, lights, mesh } = buildLightingScene(args.spec, ours);
-  const geometry = new SphereGeometry(0.45, 48, 32);
-  const phong = new Mesh(geometry, new MeshPhongNodeMaterial({ color: 0x88aacc, specular: 0x444444, shininess: 30 }));
-  phong.position.set(-0.9, -0.9, 0.5);
-  const unlit = new Mesh(geometry, new MeshBasicNodeMaterial({ color: new Color(0x996633) }));
-  unlit.position.set(0.9, -0.9, 0.5);
-  const standard = new Mesh(geometry, new MeshStandardNodeMaterial({ color: 0xaaccaa, roughness: 0.4, metalness: 0.2 }));
-  standard.position.set(0.9, 0.9, 0.5);
-  scene.add(phong, unlit, standard);
+  const { scene, camera, lights, dispose } = lightSequenceScene(args.spec);
   const before = totalBuilds();
   const pictures: EncodedPixels[] = [];
   const frame = async () => {
@@ -88,14 +44,13 @@ export async function lightSequence(args: { backend: Backend; lighting: 'packed'
   await frame();
   const first = totalBuilds() - before;
   const perStep: Record<string, number> = {};
-  for (const [name, change] of steps(scene, lights)) {
+  for (const [name, change] of lightSequenceSteps(scene, lights)) {
     const start = totalBuilds();
     change();
     await frame();
     perStep[name] = totalBuilds() - start;
   }
-  mesh.geometry.dispose();
-  geometry.dispose();
+  dispose();
   r.dispose();
   r.domElement.remove();
   return { first, perStep, pictures, webgpu: (r.backend as unknown as { isWebGPUBackend?: boolean }).isWebGPUBackend === true };
