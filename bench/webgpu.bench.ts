@@ -8,7 +8,7 @@ import { writeBenchResults } from './lib/provenance';
 import { formatRatio, roundRatio } from './lib/rounds';
 import { markdownTable, median } from './lib/stats';
 import { fiveLightScene } from '../test/browser/webgpu/kit/scenes';
-import type { SequenceStep, WebGPULighting } from './page/scenes/webgpuBench';
+import type { PhongCostCase, SequenceStep, WebGPULighting } from './page/scenes/webgpuBench';
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);
 const SIZE = 512;
@@ -20,6 +20,7 @@ const LIGHTINGS: [WebGPULighting, string][] = [
   ['dynamic', "three's DynamicLighting"],
   ['packed', 'PackedLighting'],
 ];
+const COST_CASES: PhongCostCase[] = ['three', 'ours', 'three, packed'];
 const SPEC = fiveLightScene({ ambient: 0x3355aa, specular: 0xffffff, shininess: 40 }, SIZE);
 
 interface Sequence {
@@ -37,17 +38,21 @@ export default async function webgpu(ctx: BenchContext): Promise<void> {
   const cost = new Map<string, number[][]>();
   const push = <K, V>(m: Map<K, V[]>, k: K, v: V) => m.set(k, [...(m.get(k) ?? []), v]);
   let allWebGPU = true;
+  // a discarded frame first: the page's first WebGPU renderer pays for starting the device
+  await page.call('webgpuPhongFrameTimes', { which: 'three', lights: 1, frames: 1, size: SIZE });
   for (let round = 0; round < ROUNDS; round++) {
-    for (const [lighting] of LIGHTINGS) {
+    // each round starts with another lighting, so none is always the one run first
+    const order = LIGHTINGS.map((_, i) => LIGHTINGS[(i + round) % LIGHTINGS.length]);
+    for (const [lighting] of order) {
       const s = await page.call<Sequence>('webgpuLightSequence', { lighting, spec: SPEC, frames: STEADY_FRAMES });
       allWebGPU &&= s.webgpu;
       push(sequences, lighting, s);
     }
     for (const lights of LIGHT_COUNTS) {
-      for (const material of ['three', 'ours'] as const) {
-        const r = await page.call<{ times: number[]; webgpu: boolean }>('webgpuPhongFrameTimes', { material, lights, frames: COST_FRAMES, size: SIZE });
+      for (const which of COST_CASES) {
+        const r = await page.call<{ times: number[]; webgpu: boolean }>('webgpuPhongFrameTimes', { which, lights, frames: COST_FRAMES, size: SIZE });
         allWebGPU &&= r.webgpu;
-        push(cost, `${material}/${lights}`, r.times);
+        push(cost, `${which}/${lights}`, r.times);
       }
     }
   }
@@ -88,26 +93,31 @@ function costTable(cost: Map<string, number[][]>): string {
   const rows = LIGHT_COUNTS.map((n) => {
     const three = cost.get(`three/${n}`)!;
     const ours = cost.get(`ours/${n}`)!;
-    return [n, median(three.flat()).toFixed(2), median(ours.flat()).toFixed(2), formatRatio(roundRatio(ours, three))];
+    const packed = cost.get(`three, packed/${n}`)!;
+    const ms = (t: number[][]) => median(t.flat()).toFixed(1);
+    return [n, ms(three), ms(ours), formatRatio(roundRatio(ours, three)), ms(packed), formatRatio(roundRatio(packed, three))];
   });
-  return markdownTable(['point lights', "MeshPhongNodeMaterial, three's lighting ms", "PhongModelNodeMaterial brdf 'three', PackedLighting ms", 'ours / three'], rows);
+  return markdownTable(
+    ['point lights', "MeshPhongNodeMaterial, three's lighting: ms", "PhongModelNodeMaterial brdf 'three', PackedLighting: ms", 'ours / three', 'MeshPhongNodeMaterial, PackedLighting: ms', '/ three'],
+    rows,
+  );
 }
 
 function report(sequences: Map<WebGPULighting, Sequence[]>, cost: Map<string, number[][]>, adapter: Adapter): string {
   const gpu = adapter ? [adapter.vendor, adapter.architecture, adapter.device, adapter.description].filter(Boolean).join(', ') || 'no adapter info' : 'none';
   return `# WebGPU: PackedLighting
 
-WebGPURenderer on its native WebGPU backend (\`renderer.backend.isWebGPUBackend\` checked on every run; adapter: ${gpu}). A frame is \`render()\` and a 1-pixel read of the canvas in the same task (which waits for the GPU), timed after a \`requestAnimationFrame\`; ${SIZE}×${SIZE} canvas; ${ROUNDS} interleaved rounds, a fresh renderer per run. Headless Chromium, WebGPU on SwiftShader's Vulkan (CPU), so absolute times are a CPU's.
+WebGPURenderer on its native WebGPU backend (\`renderer.backend.isWebGPUBackend\` checked on every run; adapter: ${gpu}). A frame is \`render()\` and a 1-pixel read of the canvas in the same task (which waits for the GPU), timed after a \`requestAnimationFrame\`; ${SIZE}×${SIZE} canvas; ${ROUNDS} interleaved rounds (each starting with another lighting), a fresh renderer per run, after one discarded run that starts the device. Headless Chromium, WebGPU on SwiftShader's Vulkan (CPU), so absolute times are a CPU's.
 
 ## The light sequence
 
-The PackedLighting test's scene and sequence (test/browser/webgpu/lightSequence.ts: five lights, a PhongModelNodeMaterial sphere with MeshPhongNodeMaterial, MeshStandardNodeMaterial and MeshBasicNodeMaterial ones beside it). Per step: node-material builds the change caused / ms of the frame right after it (the one that rebuilds) / median ms of the ${STEADY_FRAMES} frames after that; medians over rounds.
+The PackedLighting test's scene and sequence (test/browser/webgpu/lightSequence.ts: five lights, a PhongModelNodeMaterial sphere with MeshPhongNodeMaterial, MeshStandardNodeMaterial and MeshBasicNodeMaterial ones beside it). Per step: node-material builds the change caused / ms of the frame right after it (the one that rebuilds) / median ms of the ${STEADY_FRAMES} frames after that; medians over rounds. Pictures are not compared here: test/browser/webgpu.lighting.packed.test.ts checks PackedLighting's against three's; DynamicLighting's are not checked.
 
 ${sequenceTable(sequences)}
 
 ## Frame cost
 
-A sphere filling most of the canvas (64×32 segments), point lights only; median ms/frame over ${ROUNDS} rounds of ${COST_FRAMES} frames (after 3 warm-up frames); the ratio is ours / three with the range of the per-round ratios in brackets.
+A sphere filling most of the canvas (64×32 segments), point lights only; median ms/frame over ${ROUNDS} rounds of ${COST_FRAMES} frames (after 3 warm-up frames); MeshPhongNodeMaterial under PackedLighting splits what the lighting costs from what the material costs; each ratio is against MeshPhongNodeMaterial under three's lighting, with the range of the per-round ratios in brackets.
 
 ${costTable(cost)}
 

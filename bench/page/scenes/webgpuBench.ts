@@ -88,11 +88,21 @@ export async function webgpuLightSequence(a: { lighting: WebGPULighting; spec: L
 }
 
 /**
- * ms per frame for a sphere filling most of the canvas under `lights` point lights: 'ours' is
- * PhongModelNodeMaterial (brdf 'three') under PackedLighting, 'three' MeshPhongNodeMaterial under three's lighting.
+ * What the frame cost compares: PhongModelNodeMaterial (brdf 'three') under PackedLighting, MeshPhongNodeMaterial
+ * under three's lighting, and MeshPhongNodeMaterial under PackedLighting (which splits the lighting's cost from the material's).
  */
-export async function webgpuPhongFrameTimes(a: { material: 'ours' | 'three'; lights: number; frames: number; size: number }) {
-  const r = await webgpuRenderer(a.size, a.material === 'ours' ? 'packed' : 'three');
+export const PHONG_COST_CASES = {
+  ours: { material: 'ours', lighting: 'packed' },
+  three: { material: 'three', lighting: 'three' },
+  'three, packed': { material: 'three', lighting: 'packed' },
+} as const satisfies Record<string, { material: 'ours' | 'three'; lighting: WebGPULighting }>;
+export type PhongCostCase = keyof typeof PHONG_COST_CASES;
+
+/** ms per frame for a sphere filling most of the canvas under `lights` point lights, for one of PHONG_COST_CASES. */
+export async function webgpuPhongFrameTimes(a: { which: PhongCostCase; lights: number; frames: number; size: number }) {
+  const c = PHONG_COST_CASES[a.which];
+  if (!c) throw new Error(`webgpuPhongFrameTimes: which "${String(a.which)}" is not one of ${Object.keys(PHONG_COST_CASES).join(', ')}`);
+  const r = await webgpuRenderer(a.size, c.lighting);
   const scene = new Scene();
   for (let i = 0; i < a.lights; i++) {
     const l = new PointLight(new Color().setHSL(i / a.lights, 0.7, 0.6), 2, 0, 1);
@@ -101,7 +111,7 @@ export async function webgpuPhongFrameTimes(a: { material: 'ours' | 'three'; lig
     scene.add(l);
   }
   const colours = { specular: 0xffffff, shininess: 40 };
-  const material = a.material === 'ours' ? new PhongModelNodeMaterial({ diffuse: 0xc8743a, brdf: 'three', ...colours }) : new MeshPhongNodeMaterial({ color: 0xc8743a, ...colours });
+  const material = c.material === 'ours' ? new PhongModelNodeMaterial({ diffuse: 0xc8743a, brdf: 'three', ...colours }) : new MeshPhongNodeMaterial({ color: 0xc8743a, ...colours });
   const geometry = new SphereGeometry(1, 64, 32);
   scene.add(new Mesh(geometry, material));
   const camera = new PerspectiveCamera(45, 1, 0.1, 20);
