@@ -30,7 +30,7 @@ interface Sequence {
 type Adapter = Record<string, string> | null;
 
 export default async function webgpu(ctx: BenchContext): Promise<void> {
-  const page = await ctx.openPage(SIZE, SIZE);
+  const page = await ctx.openPage(SIZE, SIZE, { webgpu: true });
   const adapter = await page.call<Adapter>('webgpuAdapterInfo');
   if (!adapter) throw new Error('webgpu bench: Chromium gave no WebGPU adapter (the flags in scripts/chromium.mjs, an http://127.0.0.1 page)');
   // sequences.get(lighting)[round]; cost.get(`${material}/${lights}`)[round] = that round's frame times

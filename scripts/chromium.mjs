@@ -13,14 +13,9 @@ export function findChromium() {
   return CANDIDATES.find((p) => existsSync(p)) ?? null;
 }
 
-// SwiftShader gives WebGL2 and WebGPU without a GPU (native WebGPU needs all three of its
-// flags, and a secure page such as http://127.0.0.1); the network flags keep a closed
-// network from stalling start-up. The WebGL renderer string is the same with or without
-// the WebGPU flags (ANGLE on SwiftShader's Vulkan either way).
+// SwiftShader gives WebGL2 without a GPU; the network flags keep a closed network from
+// stalling start-up.
 export const LAUNCH_ARGS = [
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan',
-  '--use-vulkan=swiftshader',
   '--no-sandbox',
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
@@ -33,3 +28,8 @@ export const LAUNCH_ARGS = [
   '--disable-background-timer-throttling',
   '--disable-renderer-backgrounding',
 ];
+
+// Native WebGPU needs all three flags (and a secure page such as http://127.0.0.1). A browser of
+// its own: with them, SwiftShader's WebGL also logs driver performance notes ("GPU stall due to
+// ReadPixels") that the WebGL tests, which hold the console quiet, would count.
+export const WEBGPU_LAUNCH_ARGS = [...LAUNCH_ARGS, '--enable-unsafe-webgpu', '--enable-features=Vulkan', '--use-vulkan=swiftshader'];

@@ -8,8 +8,8 @@ import { chromiumVersion, gitState, provenanceOf, webglInfo, type Provenance, ty
 const PAGE_START_MS = 180_000;
 
 export interface BenchContext {
-  /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport. */
-  openPage(width?: number, height?: number): Promise<BenchPage>;
+  /** Opens bench/page (every export of bench/page/*.ts as window.sl.scenes[name]) at the given viewport; with `webgpu`, in a Chromium with native WebGPU (started on first use). */
+  openPage(width?: number, height?: number, options?: { webgpu?: boolean }): Promise<BenchPage>;
   /** Writes bench/results/<file> (or $BENCH_RESULTS_DIR/<file>: markdown, PNG …) and returns its path. */
   writeResult(file: string, content: string | Uint8Array): string;
   resultsDir: string;
@@ -38,6 +38,15 @@ export async function openBenchContext(): Promise<BenchContext> {
   mkdirSync(resultsDir, { recursive: true });
   // The WebGL renderer strings, read from the first bench page opened.
   let webgl: Promise<WebGLInfo | null> | null = null;
+  // WebGPU's flags change what SwiftShader's WebGL logs, so the WebGL benches keep a browser without them
+  let webgpu: { server: Awaited<ReturnType<typeof startBrowserServer>>; browser: Browser } | null = null;
+  const webgpuBrowser = async () => {
+    if (!webgpu) {
+      const server = await startBrowserServer({ webgpu: true });
+      webgpu = { server, browser: await chromium.connect(server.wsEndpoint()) };
+    }
+    return webgpu.browser;
+  };
   const context: BenchContext = {
     resultsDir,
     baseURL: url,
@@ -49,8 +58,8 @@ export async function openBenchContext(): Promise<BenchContext> {
       }
       return { ...provenanceOf(git, runStarted, chromiumVersion(browser), await webgl), date: new Date().toISOString() };
     },
-    async openPage(width = 1024, height = 1024) {
-      const page = await browser.newPage({ viewport: { width, height } });
+    async openPage(width = 1024, height = 1024, options = {}) {
+      const page = await (options.webgpu ? await webgpuBrowser() : browser).newPage({ viewport: { width, height } });
       const errors: string[] = [];
       page.on('pageerror', (e) => errors.push(e.message));
       // 'commit', then the page's own ready flag: Vite transforms the scenes cold on first load, which can outlast a 'load' wait.
@@ -73,6 +82,10 @@ export async function openBenchContext(): Promise<BenchContext> {
       return path;
     },
     async close() {
+      if (webgpu) {
+        await webgpu.browser.close();
+        await webgpu.server.close();
+      }
       await browser.close();
       await browserServer.close();
       await server.close();

@@ -1,7 +1,7 @@
 import { createServer, type ViteDevServer } from 'vite';
 import { chromium, type BrowserServer } from 'playwright-core';
 import { fileURLToPath } from 'node:url';
-import { findChromium, LAUNCH_ARGS } from '../../scripts/chromium.mjs';
+import { findChromium, LAUNCH_ARGS, WEBGPU_LAUNCH_ARGS } from '../../scripts/chromium.mjs';
 
 export const REPO_ROOT = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -21,8 +21,9 @@ export async function startViteServer(): Promise<{ server: ViteDevServer; url: s
   return { server, url: `http://127.0.0.1:${address.port}` };
 }
 
-export async function startBrowserServer(): Promise<BrowserServer> {
+/** Headless Chromium with WebGL2 on SwiftShader; with `webgpu`, native WebGPU too (scripts/chromium.mjs says why apart). */
+export async function startBrowserServer({ webgpu = false } = {}): Promise<BrowserServer> {
   const executablePath = findChromium();
   if (!executablePath) throw new Error('No Chromium found: run `node scripts/ensure-chromium.mjs` or set CHROME_PATH.');
-  return chromium.launchServer({ executablePath, args: LAUNCH_ARGS, headless: true });
+  return chromium.launchServer({ executablePath, args: webgpu ? WEBGPU_LAUNCH_ARGS : LAUNCH_ARGS, headless: true });
 }

@@ -5,6 +5,8 @@ declare module 'vitest' {
   export interface ProvidedContext {
     baseURL: string;
     wsEndpoint: string;
+    /** The browser with native WebGPU (test/browser/webgpu*), apart from the WebGL one. */
+    wsEndpointWebGPU: string;
   }
 }
 
@@ -12,9 +14,12 @@ declare module 'vitest' {
 export default async function setup(project: TestProject) {
   const { server, url } = await startViteServer();
   const browser = await startBrowserServer();
+  const webgpu = await startBrowserServer({ webgpu: true });
   project.provide('baseURL', url);
   project.provide('wsEndpoint', browser.wsEndpoint());
+  project.provide('wsEndpointWebGPU', webgpu.wsEndpoint());
   return async () => {
+    await webgpu.close();
     await browser.close();
     await server.close();
   };

@@ -28,11 +28,12 @@ export interface HarnessPage {
 const START_TIMEOUT = 180_000;
 
 /**
- * Opens the harness page (test/browser/page) in the shared Chromium. Fails, never
- * skips, when the page cannot get a WebGL2 context.
+ * Opens a harness page (test/browser/page by default) in the shared Chromium: the one with
+ * native WebGPU for the WebGPU pages (test/browser/webgpu*). Fails, never skips, when the
+ * page cannot get a WebGL2 context.
  */
-export async function openHarness(path = '/test/browser/page/index.html'): Promise<HarnessPage> {
-  const browser = await chromium.connect(inject('wsEndpoint'));
+export async function openHarness(path = '/test/browser/page/index.html', { webgpu = path.startsWith('/test/browser/webgpu') } = {}): Promise<HarnessPage> {
+  const browser = await chromium.connect(inject(webgpu ? 'wsEndpointWebGPU' : 'wsEndpoint'));
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
