@@ -3,3 +3,4 @@
 // One line per area; `three/webgpu` and `three/tsl` stay bare imports.
 export * from './lighting';
 export * from './pattern/index';
+export { convertToPhongModelNode, toPhongModelNode, type ToPhongModelOptions } from './convertToPhongModelNode';
