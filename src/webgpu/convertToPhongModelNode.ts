@@ -5,6 +5,8 @@ import type { Material, Object3D } from 'three';
 import { convertTree, phongModelOptionsOf, type ConvertTarget, type ToPhongModelOptions } from '../materials/convert/convertTree';
 import { PhongModelNodeMaterial, type PhongModelOptions } from './PhongModelNodeMaterial';
 
+export type { ToPhongModelOptions };
+
 /** A PhongModelNodeMaterial that reproduces `material`, as toPhongModel's PhongModelMaterial does (phongParametersOf). */
 export function toPhongModelNode(material: Material, options: ToPhongModelOptions = {}): PhongModelNodeMaterial {
   // MeshPhongMaterial's parameters, which the node class takes by the same contract as PhongModelMaterial.

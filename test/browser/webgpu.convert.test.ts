@@ -1,10 +1,11 @@
 // The converter's node-material target: convertToPhongModelNode (shading-lab/webgpu) draws on
 // WebGPURenderer, on both backends, the picture convertToPhongModel's PhongModelMaterials draw on
 // WebGLRenderer: four spheres (MeshStandardMaterial plastic and metal, MeshPhongMaterial with a
-// map, MeshLambertMaterial) and the Draco models of @pmndrs/assets. The mapping is one
-// (src/materials/convert/convertTree.ts), so the options are the same and the node class draws
-// each of them: nothing is dropped, and the page logs no warning. Unsupported materials throw the
-// WebGL converter's error and leave the tree as it was.
+// map, MeshLambertMaterial) and the Draco models pmndrs (textured) and suzi (a white metal, also
+// under a cube-map scene.environment, which it reflects once converted) of @pmndrs/assets. The
+// mapping is one (src/materials/convert/convertTree.ts), so the options are the same and the node
+// class draws each of them: nothing is dropped, and the page logs no warning. Unsupported
+// materials throw the WebGL converter's error and leave the tree as it was.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
@@ -35,6 +36,7 @@ interface Pair {
   glCount: number;
   nodeCount: number;
   again: number;
+  reflects: { webgl: boolean[]; node: boolean[] };
   background: [number, number, number];
 }
 
@@ -42,6 +44,8 @@ const SCENES = {
   spheres: ['MeshLambertMaterial', 'MeshPhongMaterial', 'MeshStandardMaterial'],
   pmndrs: ['MeshStandardMaterial'],
   suzi: ['MeshStandardMaterial'],
+  // suzi is glTF's default material, a white rough metal: converted, it reflects the sky (envMap, AddOperation)
+  suziSky: ['MeshStandardMaterial'],
 };
 
 describe.each(BACKENDS)('convertToPhongModelNode on WebGPURenderer (%s backend) against convertToPhongModel on WebGLRenderer', (backend) => {
@@ -55,11 +59,22 @@ describe.each(BACKENDS)('convertToPhongModelNode on WebGPURenderer (%s backend) 
     expect(out.nodeCount, 'as many conversions as the WebGL converter').toBe(out.glCount);
     expect(out.nodeCount).toBeGreaterThan(0);
     expect(out.again, 'PhongModelNodeMaterials are left alone').toBe(0);
+    expect(out.reflects.node, 'the same meshes reflect scene.environment').toEqual(out.reflects.webgl);
+    if (name.endsWith('Sky')) expect(out.reflects.node.every(Boolean), 'the metal reflects the sky').toBe(true);
     expect(s.coverage, 'the scene covers the frame').toBeGreaterThan(0.1);
     expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
     expect(errors, 'page errors').toEqual([]);
     expect(warnings, 'no option dropped, nothing else warned').toEqual([]);
+  });
+
+  it('the sky is drawn: suzi converted under it is far from suzi converted without it', async () => {
+    const sky = decodePixels((await h.call<Pair>('convertNodePair', { name: 'suziSky', backend })).node);
+    const bare = decodePixels((await h.call<Pair>('convertNodePair', { name: 'suzi', backend })).node);
+    const s = pixelStats(sky, bare, { clear: [255, 0, 255] });
+    expect(s.max, formatStats(s)).toBeGreaterThan(24);
+    // measured on both backends: max 134/255, 44% of the model's pixels over 8/255 (the ground below reflects dark)
+    expect(s.fractionOver(8), formatStats(s)).toBeGreaterThan(0.25);
   });
 });
 
@@ -90,5 +105,10 @@ describe('convertToPhongModelNode keeps the WebGL converter’s rules', () => {
     expect(node.untouched, 'every mesh keeps its material').toBe(true);
     expect(webgl.untouched).toBe(true);
     expect(node.types).toEqual(['MeshStandardMaterial', 'MeshStandardMaterial', 'MeshPhongMaterial', 'MeshNormalMaterial']);
+  });
+
+  it('a WebGL PhongModelMaterial is not taken for a node one: it throws, naming its type', async () => {
+    const error = await h.call<string | null>('convertNodeOfWebGLClass');
+    expect(error).toMatch(/cannot convert PhongModelMaterial; supported: MeshStandardMaterial/);
   });
 });

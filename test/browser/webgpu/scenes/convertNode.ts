@@ -6,12 +6,13 @@
 // test/browser/page/scenes/convertModels.ts does; nothing from the network).
 // Called from test/browser/webgpu.convert.test.ts.
 import {
-  AmbientLight, Box3, Color, DirectionalLight, Group, Mesh, MeshLambertMaterial, MeshNormalMaterial, MeshPhongMaterial,
+  AmbientLight, Box3, Color, CubeReflectionMapping, CubeTexture, DataTexture, DirectionalLight, LinearFilter, RGBAFormat, SRGBColorSpace, UnsignedByteType, Group, Mesh, MeshLambertMaterial, MeshNormalMaterial, MeshPhongMaterial,
   MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, Sphere, SphereGeometry, Vector3, type Material, type Object3D,
 } from 'three';
 import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { convertToPhongModel } from '../../../../src/materials/convert/toPhongModel';
+import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { convertToPhongModelNode } from '../../../../src/webgpu/convertToPhongModelNode';
 import { makeTexture } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
@@ -67,7 +68,55 @@ function spheres(): Object3D {
 }
 
 async function rootOf(name: string): Promise<Object3D> {
-  return name === 'spheres' ? spheres() : (await gltfOf(name)).scene.clone();
+  if (name === 'spheres') return spheres();
+  return (await gltfOf(name.replace(/Sky$/, ''))).scene.clone();
+}
+
+/**
+ * A cube-map sky made here, 16² texels a face, sRGB: blue above, dark ground, a warm glow
+ * towards +x. What a metal under scene.environment reflects once converted (standardEnv).
+ */
+function skyTexture(): CubeTexture {
+  const size = 16;
+  // Face order px, nx, py, ny, pz, nz; (a, b) in [−1, 1] across the face.
+  const faces: ((a: number, b: number) => [number, number, number])[] = [
+    (a, b) => [1, -b, -a], (a, b) => [-1, -b, a], (a, b) => [a, 1, b], (a, b) => [a, -1, -b], (a, b) => [a, -b, 1], (a, b) => [-a, -b, -1],
+  ];
+  const images = faces.map((direction) => {
+    const data = new Uint8Array(size * size * 4);
+    for (let y = 0; y < size; y++) {
+      for (let x = 0; x < size; x++) {
+        const [dx, dy, dz] = direction(((x + 0.5) / size) * 2 - 1, ((y + 0.5) / size) * 2 - 1);
+        const up = dy / Math.hypot(dx, dy, dz);
+        const glow = Math.max(0, dx / Math.hypot(dx, dy, dz)) ** 6 * 120;
+        data.set(up <= 0 ? [40, 34, 28, 255] : [Math.min(255, 90 + 120 * up + glow), Math.min(255, 140 + 80 * up + glow), 235, 255], (y * size + x) * 4);
+      }
+    }
+    const face = new DataTexture(data, size, size, RGBAFormat, UnsignedByteType);
+    face.needsUpdate = true;
+    return face;
+  });
+  const texture = new CubeTexture(images as never, CubeReflectionMapping);
+  texture.format = RGBAFormat;
+  texture.type = UnsignedByteType;
+  texture.colorSpace = SRGBColorSpace;
+  texture.magFilter = texture.minFilter = LinearFilter;
+  texture.generateMipmaps = false;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** A scene named '…Sky' lies under scene.environment = skyTexture() at intensity 0.8. */
+function withSky(scene: Scene, name: string): void {
+  if (!name.endsWith('Sky')) return;
+  scene.environment = skyTexture();
+  scene.environmentIntensity = 0.8;
+}
+
+function reflections(root: Object3D, scene: Scene): boolean[] {
+  const out: boolean[] = [];
+  root.traverse((o) => void ((o as Mesh).isMesh && out.push(!!scene.environment && ((o as Mesh).material as { envMap?: unknown }).envMap === scene.environment)));
+  return out;
 }
 
 /** A fixed view framing the root, a sun, a point light and an ambient light. */
@@ -109,15 +158,17 @@ export async function convertNodePair(args: { name: string; backend: Backend }) 
   const glRoot = await rootOf(args.name);
   const sourceTypes = typesUnder(glRoot);
   const gl = framed(glRoot);
+  withSky(gl.scene, args.name);
   const glCount = convertToPhongModel(gl.scene);
   const webgl = renderPixels(renderer(SIZE, SIZE), gl.scene, gl.camera);
 
   const gpuRoot = await rootOf(args.name);
   const gpu = framed(gpuRoot);
+  withSky(gpu.scene, args.name);
   const nodeCount = convertToPhongModelNode(gpu.scene);
   const again = convertToPhongModelNode(gpu.scene);
   const node = renderCanvas(await gpuRenderer(args.backend, SIZE, SIZE), gpu.scene, gpu.camera);
-  return { webgl, node, sourceTypes, glTypes: typesUnder(glRoot), nodeTypes: typesUnder(gpuRoot), glCount, nodeCount, again, background: [255, 0, 255] };
+  return { webgl, node, sourceTypes, glTypes: typesUnder(glRoot), nodeTypes: typesUnder(gpuRoot), glCount, nodeCount, again, reflects: { webgl: reflections(glRoot, gl.scene), node: reflections(gpuRoot, gpu.scene) }, background: [255, 0, 255] };
 }
 
 /**
@@ -150,4 +201,15 @@ export function convertNodeStructure(args: { bad: boolean }) {
     };
   };
   return { webgl: attempt((root) => convertToPhongModel(root)), node: attempt((root) => convertToPhongModelNode(root)) };
+}
+
+/** convertToPhongModelNode on a tree holding a (WebGL) PhongModelMaterial: its error, or null. */
+export function convertNodeOfWebGLClass() {
+  const root = new Group().add(new Mesh(new SphereGeometry(1, 8, 6), new PhongModelMaterial({ shininess: 12 })));
+  try {
+    convertToPhongModelNode(root);
+    return null;
+  } catch (e) {
+    return (e as Error).message;
+  }
 }
