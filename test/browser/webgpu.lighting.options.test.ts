@@ -1,7 +1,7 @@
 // PhongModelNodeMaterial takes PhongModelMaterial's options: the same defaults, the same errors
 // (but for the class's name) for the same bad input, and clone / copy / toJSON / fromJSON round
 // trips of every option. Node only: no renderer is needed to construct a material.
-import { BackSide, Color, DoubleSide, Texture } from 'three';
+import { BackSide, BoxGeometry, Color, DoubleSide, MaterialLoader, Mesh, ObjectLoader, Texture } from 'three';
 import { describe, expect, it } from 'vitest';
 import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
 import { PhongModelNodeMaterial } from '../../src/webgpu/PhongModelNodeMaterial';
@@ -115,5 +115,21 @@ describe('PhongModelNodeMaterial: the options of PhongModelMaterial', () => {
     json.shadingLab.shininess = -1;
     expect(() => m.fromJSON(json, {})).toThrow(/shadingLab\.shininess/);
     expect(m.shininess).toBe(9);
+  });
+
+  it("is read back by three's MaterialLoader and ObjectLoader once registered under its type", async () => {
+    const m = new PhongModelNodeMaterial({ ...OPTIONS, name: 'surface' } as never);
+    const want = m.toJSON().shadingLab;
+    expect(m.type).toBe('PhongModelNodeMaterial');
+    MaterialLoader.registerMaterial(m.type, PhongModelNodeMaterial);
+    const viaMaterialLoader = new MaterialLoader().parse(JSON.parse(JSON.stringify(m.toJSON())));
+    const mesh = new Mesh(new BoxGeometry(), m);
+    const viaObjectLoader = ((await new ObjectLoader().parseAsync(JSON.parse(JSON.stringify(mesh.toJSON())))) as Mesh).material;
+    for (const loaded of [viaMaterialLoader, viaObjectLoader] as PhongModelNodeMaterial[]) {
+      expect(loaded).toBeInstanceOf(PhongModelNodeMaterial);
+      expect(loaded.toJSON().shadingLab).toEqual(want);
+      // three's own fields, uuid and name among them, come back too (three's reader, not setOptions)
+      expect([loaded.uuid, loaded.name, loaded.opacity, loaded.side]).toEqual([m.uuid, 'surface', 0.25, DoubleSide]);
+    }
   });
 });
