@@ -48,6 +48,29 @@ describe.each(BACKENDS)('PhongModelNodeMaterial on WebGPURenderer (%s backend) a
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
   });
 
+  // three's node materials add emissive × emissiveIntensity and displace by displacementMap by
+  // themselves: each must be drawn once, as PhongModelMaterial draws it.
+  it.each([
+    ['classic', 'fragment'],
+    ['classic', 'vertex'],
+    ['three', 'fragment'],
+  ])("brdf '%s', shading '%s': emissive × emissiveIntensity and a displacement map, once each: p99 ≤ 2/255, max ≤ 8/255", async (brdf, shading) => {
+    const material = { ...SURFACE, emissive: 0x402010, emissiveIntensity: 1.5, brdf, shading, ...(brdf === 'three' ? { ambient: null } : {}) };
+    const spec = { ...fiveLightScene(material), displace: [0.25, -0.1] as [number, number] };
+    const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', spec));
+    const gpu = decodePixels(await h.call<EncodedPixels>('renderNodePhong', { backend, spec }));
+    const s = pixelStats(gl, gpu);
+    console.log('FIGURE', backend, 'emissive+displacement', brdf, shading, formatStats(s));
+    expect(s.coverage).toBeGreaterThan(0.3);
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
+    // each is seen: without the displacement, or without the emissive, the picture is far from this one
+    const flat = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', fiveLightScene(material)));
+    const dark = decodePixels(await h.call<EncodedPixels>('renderWebGLPhong', { ...spec, material: { ...material, emissive: 0 } }));
+    expect(pixelStats(gl, flat).max, 'displacement seen').toBeGreaterThan(24);
+    expect(pixelStats(gl, dark).p99, 'emissive seen').toBeGreaterThan(24);
+  });
+
   it('Gouraud is per vertex: on the coarse sphere it is far from the per-fragment picture', async () => {
     const base = fiveLightScene(MODELS['Gouraud (Blinn) on a coarse sphere']);
     const vertex = { ...base, geometry: COARSE };

@@ -9,10 +9,18 @@ import { renderer, renderPixels } from '../../../../tools/page/gl';
 import { gpuRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';
 
-const options = (spec: LightingSceneSpec) => ({ ...spec.material, map: spec.texture ? makeTexture() : null, vertexColors: spec.vertexColors ?? false });
+/**
+ * A spec may carry three's linear fog: [colour, near, far], and a displacement map (the scene's
+ * texture, its red channel) with [displacementScale, displacementBias].
+ */
+type FoggedSpec = LightingSceneSpec & { fog?: [number, number, number]; displace?: [number, number] };
 
-/** A spec may carry three's linear fog: [colour, near, far]. */
-type FoggedSpec = LightingSceneSpec & { fog?: [number, number, number] };
+const options = (spec: FoggedSpec) => ({
+  ...spec.material,
+  map: spec.texture ? makeTexture() : null,
+  vertexColors: spec.vertexColors ?? false,
+  ...(spec.displace ? { displacementMap: makeTexture(), displacementScale: spec.displace[0], displacementBias: spec.displace[1] } : {}),
+});
 function addFog(scene: Scene, spec: FoggedSpec): void {
   if (spec.fog) scene.fog = new Fog(...spec.fog);
 }
@@ -36,7 +44,7 @@ export function renderWebGLPhong(spec: FoggedSpec) {
 export async function renderNodePhong(args: { backend: Backend; spec: FoggedSpec; which?: 'ours' | 'three' }) {
   const { spec } = args;
   const r = await gpuRenderer(args.backend, spec.size, spec.size);
-  const material = args.which === 'three' ? new MeshPhongNodeMaterial(spec.material as object) : new PhongModelNodeMaterial(options(spec));
+  const material = args.which === 'three' ? new MeshPhongNodeMaterial({ ...(spec.material as object), ...(spec.displace ? { displacementMap: makeTexture(), displacementScale: spec.displace[0], displacementBias: spec.displace[1] } : {}) }) : new PhongModelNodeMaterial(options(spec));
   const { scene, camera, mesh } = buildLightingScene(spec, material);
   addFog(scene, spec);
   const pixels = renderCanvas(r, scene, camera);
