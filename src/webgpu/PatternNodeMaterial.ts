@@ -25,8 +25,8 @@ export interface PatternNodeMaterial extends ValuesOf<typeof PATTERN_SCHEMA> {}
  * Procedural patterns (stripes, checker, grid, dots, rings) that stay anti-aliased when magnified
  * and when minified, for WebGPURenderer: every pattern in every mode ('none', 'blur', 'fwidth',
  * 'box', 'supersample'), on the geometry's uv, drawing what PatternMaterial draws under WebGLRenderer.
- * `lit: true` (the pattern as the lighting model's diffuse colour) is not drawn yet: it warns once
- * and draws unlit.
+ * With `lit: true` the filtered pattern is the diffuse (and ambient) colour of PhongModelNodeMaterial's
+ * lighting model, as PatternMaterial lights it.
  */
 export class PatternNodeMaterial extends SchemaBasicNodeMaterial<PatternOptions> {
   declare readonly isPatternNodeMaterial: true;
@@ -71,7 +71,6 @@ export class PatternNodeMaterial extends SchemaBasicNodeMaterial<PatternOptions>
     if (name === 'color1' || name === 'color2') u[name].value = value as Color;
     else if ((NUMBERS as readonly string[]).includes(name)) u[name as (typeof NUMBERS)[number]].value = value as number;
     else if (name === 'samples') u.samples.value = value as number;
-    else if (name === 'lit' && value === true) warnLit();
   }
 
   // The surface colour: three's diffuseColor is the pattern (opacity kept), as PatternMaterial's
@@ -86,11 +85,4 @@ export class PatternNodeMaterial extends SchemaBasicNodeMaterial<PatternOptions>
       this.colorNode = null;
     }
   }
-}
-
-let litWarned = false;
-function warnLit(): void {
-  if (litWarned) return;
-  litWarned = true;
-  console.warn('shading-lab: PatternNodeMaterial does not draw lit: true yet (docs/webgpu-patterns.md); it is kept, and drawn unlit.');
 }

@@ -6,7 +6,7 @@
 // conversion are three's nodes, untouched; fog is mixed as WebGL mixes it (srgbFog.ts).
 import { Color, DoubleSide, Material, type MaterialJSON, type MeshPhongMaterial, type Texture } from 'three';
 import { diffuseColor, emissive, materialEmissive, materialReference, vec3, vec4 } from 'three/tsl';
-import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type LightsNode, type Node, type NodeBuilder } from 'three/webgpu';
+import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type Node, type NodeBuilder } from 'three/webgpu';
 import { PHONG_MODEL_SCHEMA } from '../params/lighting';
 import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
 import { threeFieldsFromJSON } from '../params/threeJSON';
@@ -14,21 +14,12 @@ import { assignThreeParameter, MATERIAL_PARAMETERS, PHONG_PARAMETERS } from '../
 import type { ValuesOf } from '../params/types';
 import type { PhongModelOptions } from '../materials/PhongModelMaterial';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
-import { ClassicLightingModel } from './ClassicLightingModel';
-import { ThreeLightingModel } from './ThreeLightingModel';
-import { buildVertexLighting, gouraudColor } from './gouraud';
+import { gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from './classicLit';
 import { srgbFog } from './srgbFog';
-import { PackedLightsData } from './PackedLightsData';
-import type { FixedLight } from '../materials/lighting/lightPack';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
 import { warnUnsupported, warnUnsupportedCombination } from './unsupported';
 
 const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
-/** The schema's most fixed lights: the fixed-light data's capacity. */
-const FIXED_LIGHTS_MAX = PHONG_MODEL_SCHEMA.fixedLights.max;
-const hasFixed = (v: ParamValue | undefined) => Array.isArray(v) && v.length > 0;
-// not a property: three's render objects hash a material's enumerable properties into their cache key
-const fixedData = new WeakMap<object, PackedLightsData>();
 const OWNER = 'PhongModelNodeMaterial';
 type V3 = Node<'vec3'>;
 
@@ -95,7 +86,7 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
   private storeParam(name: string, value: ParamValue): void {
     const before = this.params[name];
     // fixed lights are data: only their coming or going changes the shader
-    if (name === 'fixedLights' && hasFixed(before) !== hasFixed(value)) this.needsUpdate = true;
+    if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) this.needsUpdate = true;
     this.params[name] = value;
     if (name === 'twoSided' && value === true) this.side = DoubleSide;
     warnUnsupported(name, value);
@@ -119,8 +110,7 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
   // Typed as three's PhongLightingModel (MeshPhongNodeMaterial's typings ask for it); three only calls the LightingModel interface.
   override setupLightingModel(): PhongLightingModel {
     if (!this.ownModel()) return new PhongLightingModel();
-    if (this.params.brdf === 'three') return new ThreeLightingModel(this.classicOptions());
-    const model: LightingModel = new ClassicLightingModel(this.classicOptions());
+    const model: LightingModel = ownLightingModel(this.params);
     return model as PhongLightingModel;
   }
 
@@ -130,45 +120,21 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     return p.brdf === 'classic' || p.ambient !== null || p.twoSided === true || p.specularModel === 'phong';
   }
 
-  private classicOptions() {
-    const diffuse = materialReference('color', 'color') as unknown as V3;
-    const ambient = this.params.ambient === null ? diffuse : (materialReference('ambient', 'color') as unknown as V3);
-    return { specularModel: this.params.specularModel as 'blinn' | 'phong', twoSided: this.params.twoSided === true, diffuse, ambient };
-  }
-
-  private isGouraud(): boolean {
-    return this.params.shading === 'vertex' && this.params.brdf === 'classic';
-  }
-
-  /** The material's fixed lights, as data read by one loop (one node a material). */
-  private fixedLightsNode(): PackedLightsData | null {
-    if (!hasFixed(this.params.fixedLights)) return null;
-    let node = fixedData.get(this);
-    if (!node) fixedData.set(this, (node = new PackedLightsData(FIXED_LIGHTS_MAX, () => this.params.fixedLights as unknown as FixedLight[])));
-    return node;
-  }
-
   override setupMaterialLightings(builder: NodeBuilder) {
-    const lightings = super.setupMaterialLightings(builder);
-    const fixed = this.fixedLightsNode();
-    return fixed ? [...lightings, fixed as unknown as (typeof lightings)[number]] : lightings;
+    return withFixedLights(super.setupMaterialLightings(builder), this, this.params);
   }
 
   // Gouraud: the lights at the vertices (gouraud.ts).
   override setupVertex(builder: NodeBuilder) {
     const mvp = super.setupVertex(builder);
-    if (this.isGouraud()) {
-      const fixed = this.fixedLightsNode();
-      buildVertexLighting(builder, (this.lightsNode ?? (builder as unknown as { lightsNode: LightsNode }).lightsNode) as LightsNode, this.classicOptions(), fixed ? [fixed] : []);
-    }
+    if (isGouraud(this.params)) setupGouraudVertex(builder, this, this.params);
     return mvp;
   }
 
   override setupLighting(builder: NodeBuilder): Node {
-    if (!this.isGouraud()) return super.setupLighting(builder);
-    const color = gouraudColor(this.classicOptions(), (diffuseColor as unknown as Node<'vec4'>).rgb);
+    if (!isGouraud(this.params)) return super.setupLighting(builder);
     emissive.assign(this.emissiveNode ? vec3(this.emissiveNode as V3) : (materialEmissive as unknown as V3));
-    return color.add(emissive as unknown as V3);
+    return gouraudLighting(this.params, (diffuseColor as unknown as Node<'vec4'>).rgb, emissive as unknown as V3);
   }
 
   // Fog in the output's sRGB, as PhongModelMaterial and three's WebGL materials mix it (srgbFog.ts).

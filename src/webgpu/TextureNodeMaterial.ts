@@ -36,8 +36,8 @@ export interface TextureNodeMaterial extends ValuesOf<typeof TEXTURE_SCHEMA> {}
  * An image texture the way the lecture explains it, for WebGPURenderer: `lod` 'auto' (the
  * hardware's level + bias), 'level' (given) or 'grad' (derivatives × gradScale); sampler
  * options; `display` 'mipColors' (which level the hardware reads) or 'level' (the level
- * estimated from the derivatives); a height map read in the vertex stage. `lit: true` is not
- * drawn yet: it warns once and draws unlit.
+ * estimated from the derivatives); a height map read in the vertex stage. With `lit: true` the
+ * texture colour is lit by PhongModelNodeMaterial's lighting model, as TextureMaterial lights it.
  */
 export class TextureNodeMaterial extends SchemaBasicNodeMaterial<TextureMaterialOptions> {
   declare readonly isTextureNodeMaterial: true;
@@ -83,7 +83,6 @@ export class TextureNodeMaterial extends SchemaBasicNodeMaterial<TextureMaterial
     if ((NUMBERS as readonly string[]).includes(name)) n[name as (typeof NUMBERS)[number]].value = value as number;
     else if (SAMPLER_OPTIONS.includes(name)) this.syncMap();
     else if (name === 'displacementMap' && value) n.displacementMap.value = value as Texture;
-    else if (name === 'lit' && value === true) warnLit();
   }
 
   /** The texture the shader really samples (the map, a re-configured copy, or the mip colours). */
@@ -144,11 +143,4 @@ function transformOf(map: Texture | null): Matrix3 {
   if (!map) return IDENTITY;
   if (map.matrixAutoUpdate) map.updateMatrix();
   return map.matrix;
-}
-
-let litWarned = false;
-function warnLit(): void {
-  if (litWarned) return;
-  litWarned = true;
-  console.warn('shading-lab: TextureNodeMaterial does not draw lit: true yet (docs/webgpu-patterns.md); it is kept, and drawn unlit.');
 }

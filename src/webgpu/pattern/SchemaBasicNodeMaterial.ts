@@ -2,14 +2,23 @@
 // MeshBasicNodeMaterial whose options are a src/params schema, with SchemaMaterial's
 // validation, errors, aliases, clone/copy and JSON (src/materials/SchemaMaterial.ts), for
 // WebGPURenderer. Subclasses push each validated value into their uniform nodes in applyParam.
+// With `lit: true` the surface colour (three's diffuseColor, set up by the subclass) is lit by
+// PhongModelNodeMaterial's lighting (classicLit.ts), as the WebGL classes light it through LitMaterial.
 import { Color, Material, type MaterialJSON, type Texture } from 'three';
-import { vec3 } from 'three/tsl';
-import { MeshBasicNodeMaterial, type Node } from 'three/webgpu';
+import { diffuseColor, materialReference, vec3 } from 'three/tsl';
+import { MeshBasicNodeMaterial, type LightingNode, type Node, type NodeBuilder } from 'three/webgpu';
 import { hasOwn, validateOptions, validateParam, type ParamValue, type Schema } from '../../params/schema';
 import { threeFieldsFromJSON } from '../../params/threeJSON';
 import { assignThreeParameter, MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../../materials/optionsJSON';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from '../schemaOptions';
+import { assignPhongVariants, gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from '../classicLit';
+
+type V3 = Node<'vec3'>;
+/** NodeMaterial's fields missing from MeshBasicNodeMaterial's typings. */
+type NodeFields = { emissiveNode: Node | null };
+const UNLIT_EMISSIVE = vec3(0);
+type BasicModel = ReturnType<MeshBasicNodeMaterial['setupLightingModel']>;
 
 export abstract class SchemaBasicNodeMaterial<Options extends object> extends MeshBasicNodeMaterial implements SchemaHost {
   declare readonly params: Record<string, ParamValue>;
@@ -32,7 +41,12 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
     // Unlit, our WebGL classes add no emissive. three's NodeMaterial would add material.emissive ×
     // emissiveIntensity (our `emissive` option is a Color), and a MeshBasicMaterial has no
     // emissiveIntensity: undefined makes the sum NaN, drawn black.
-    (this as unknown as { emissiveNode: Node | null }).emissiveNode = vec3(0); // NodeMaterial's field, missing from MeshBasicNodeMaterial's typings
+    (this as unknown as NodeFields).emissiveNode = UNLIT_EMISSIVE;
+  }
+
+  /** Whether the surface colour is lit by the lighting model (the `lit` option). */
+  protected isLitSurface(): boolean {
+    return this.params?.lit === true;
   }
 
   /** Creates the uniform nodes; runs before the first applyParam. */
@@ -65,10 +79,52 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
 
   private storeParam(name: string, value: ParamValue): void {
     const before = this.params[name];
+    // fixed lights are data: only their coming or going changes the shader
+    if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) this.needsUpdate = true;
     this.params[name] = value;
     this.applyParam(name, value);
     const spec = this.schema[name];
     if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
+  }
+
+  // Lit: nothing but the lights (and c_e) is seen; unlit, MeshBasicNodeMaterial's surface colour.
+  override setupOutgoingLight(): V3 {
+    return this.isLitSurface() ? vec3(0) : (super.setupOutgoingLight() as unknown as V3);
+  }
+
+  // Typed as MeshBasicNodeMaterial's; three only calls the LightingModel interface.
+  override setupLightingModel(): BasicModel {
+    return this.isLitSurface() ? (ownLightingModel(this.params) as BasicModel) : super.setupLightingModel();
+  }
+
+  override setupVariants(): void {
+    if (this.isLitSurface()) assignPhongVariants();
+  }
+
+  override setupMaterialLightings(builder: NodeBuilder): LightingNode[] {
+    const lightings = super.setupMaterialLightings(builder) as LightingNode[];
+    return this.isLitSurface() ? withFixedLights(lightings, this, this.params) : lightings;
+  }
+
+  // Gouraud: the lights at the vertices (gouraud.ts), after the subclass's vertex stage (a height map).
+  override setupVertex(builder: NodeBuilder) {
+    const mvp = super.setupVertex(builder);
+    if (this.isLitSurface() && isGouraud(this.params)) setupGouraudVertex(builder, this, this.params);
+    return mvp;
+  }
+
+  // Lit, the emissive colour c_e is added, as the WebGL classes add it (our option, no emissiveIntensity).
+  override setupLighting(builder: NodeBuilder): Node {
+    if (!this.isLitSurface()) return super.setupLighting(builder);
+    const ce = materialReference('emissive', 'color') as unknown as V3;
+    if (isGouraud(this.params)) return gouraudLighting(this.params, (diffuseColor as unknown as Node<'vec4'>).rgb, ce);
+    const fields = this as unknown as NodeFields;
+    fields.emissiveNode = ce;
+    try {
+      return super.setupLighting(builder);
+    } finally {
+      fields.emissiveNode = UNLIT_EMISSIVE;
+    }
   }
 
   /** Every option and three parameter of `source`; textures are shared, as three's copy does. */

@@ -1,9 +1,14 @@
 // One lighting scene (test/shared/lightingScene) drawn by WebGLRenderer with PhongModelMaterial,
-// and by WebGPURenderer with PhongModelNodeMaterial or three's MeshPhongNodeMaterial.
+// and by WebGPURenderer with PhongModelNodeMaterial or three's MeshPhongNodeMaterial; and the
+// lit pattern and texture (PatternMaterial / TextureMaterial and their node classes) in it.
 import { Fog, type Material, type Scene } from 'three';
 import { MeshPhongNodeMaterial } from 'three/webgpu';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
+import { PatternMaterial } from '../../../../src/materials/PatternMaterial';
+import { TextureMaterial } from '../../../../src/materials/TextureMaterial';
+import { PatternNodeMaterial } from '../../../../src/webgpu/PatternNodeMaterial';
+import { TextureNodeMaterial } from '../../../../src/webgpu/TextureNodeMaterial';
 import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 import { gpuRenderer, type Backend } from '../gpu';
@@ -47,6 +52,33 @@ export async function renderNodePhong(args: { backend: Backend; spec: FoggedSpec
   const material = args.which === 'three' ? new MeshPhongNodeMaterial({ ...(spec.material as object), ...(spec.displace ? { displacementMap: makeTexture(), displacementScale: spec.displace[0], displacementBias: spec.displace[1] } : {}) }) : new PhongModelNodeMaterial(options(spec));
   const { scene, camera, mesh } = buildLightingScene(spec, material);
   addFog(scene, spec);
+  const pixels = renderCanvas(r, scene, camera);
+  dispose(material, mesh);
+  return pixels;
+}
+
+/** A lit surface: the pattern, or the scene's texture as TextureMaterial's map. */
+type LitSurfaceArgs = { surface: 'pattern' | 'texture'; spec: LightingSceneSpec; lit?: boolean };
+
+function litOptions(args: LitSurfaceArgs) {
+  const material = { ...args.spec.material, lit: args.lit ?? true };
+  return args.surface === 'texture' ? { ...material, map: makeTexture() } : material;
+}
+
+/** WebGLRenderer, PatternMaterial or TextureMaterial with `lit: true` (unless `lit` says otherwise). */
+export function renderWebGLLitSurface(args: LitSurfaceArgs) {
+  const material = args.surface === 'texture' ? new TextureMaterial(litOptions(args) as never) : new PatternMaterial(litOptions(args) as never);
+  const { scene, camera, mesh } = buildLightingScene(args.spec, material);
+  const pixels = renderPixels(renderer(args.spec.size, args.spec.size), scene, camera);
+  dispose(material, mesh);
+  return pixels;
+}
+
+/** WebGPURenderer on a backend, PatternNodeMaterial or TextureNodeMaterial with `lit: true` (unless `lit` says otherwise). */
+export async function renderNodeLitSurface(args: LitSurfaceArgs & { backend: Backend }) {
+  const r = await gpuRenderer(args.backend, args.spec.size, args.spec.size);
+  const material = args.surface === 'texture' ? new TextureNodeMaterial(litOptions(args) as never) : new PatternNodeMaterial(litOptions(args) as never);
+  const { scene, camera, mesh } = buildLightingScene(args.spec, material);
   const pixels = renderCanvas(r, scene, camera);
   dispose(material, mesh);
   return pixels;

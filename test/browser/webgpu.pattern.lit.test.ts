@@ -1,0 +1,85 @@
+// `lit: true` under WebGPURenderer: PatternNodeMaterial and TextureNodeMaterial light their
+// surface colour with PhongModelNodeMaterial's lighting, and draw what PatternMaterial and
+// TextureMaterial draw lit on WebGLRenderer, on the forceWebGL and the native WebGPU backend:
+// p99 ≤ 2/255, max ≤ 8/255 (issue 19's bar), under a point and a directional light.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
+import { formatStats, pixelStats } from './lighting/pixelStats';
+import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
+import type { LightingSceneSpec, LightSpec } from '../shared/lightingScene';
+
+let h: HarnessPage;
+beforeAll(async () => {
+  h = await openWebGPUHarness();
+  await assertWebGPU(h.page);
+});
+afterAll(async () => h?.close());
+
+const LIGHTS: LightSpec[] = [
+  { kind: 'ambient', color: 0x404040, intensity: 0.5 },
+  { kind: 'directional', color: 0xffffff, intensity: 0.9, position: [3, 4, 5], target: [0, 0, 0] },
+  { kind: 'point', color: 0xff9955, intensity: 5, position: [-2, 1, 2], distance: 8, decay: 2 },
+];
+const scene = (material: Record<string, unknown>, lights = LIGHTS): LightingSceneSpec => ({
+  size: 160,
+  geometry: { kind: 'sphere', widthSegments: 64, heightSegments: 48 },
+  camera: { position: [0.3, 0.4, 3.2], target: [0, 0, 0], fov: 45 },
+  lights,
+  material,
+});
+
+const SURFACE = { diffuse: 0xe0d0c0, ambient: 0x6677aa, specular: 0x999999, shininess: 30, emissive: 0x0a0805 };
+// Stripes the 160-pixel sphere resolves, blurred in uv: no derivatives, so the comparison sees the
+// lighting alone. The derivative modes are compared lit against unlit below.
+const PATTERN = { pattern: 'stripes', antialias: 'blur', blur: 0.08, frequency: 6, width: 0.4 };
+const CASES = {
+  'pattern, Blinn': { surface: 'pattern', material: { ...PATTERN, ...SURFACE } },
+  'pattern, Phong, two-sided, ambient = diffuse': { surface: 'pattern', material: { ...PATTERN, ...SURFACE, ambient: null, specularModel: 'phong', twoSided: true } },
+  "pattern, brdf 'three'": { surface: 'pattern', material: { ...PATTERN, ...SURFACE, ambient: null, brdf: 'three' } },
+  'pattern, Gouraud': { surface: 'pattern', material: { ...PATTERN, ...SURFACE, shading: 'vertex' } },
+  'pattern, a fixed point light': { surface: 'pattern', material: { ...PATTERN, ...SURFACE, fixedLights: [{ type: 'point', frame: 'world', position: [0.5, 2, 1.5], color: '#66aaff', intensity: 2, distance: 6, decay: 1.5 }] } },
+  'texture, Blinn': { surface: 'texture', material: { ...SURFACE } },
+  "texture, brdf 'three'": { surface: 'texture', material: { ...SURFACE, brdf: 'three' } },
+} as const;
+
+describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPURenderer (%s backend) against the WebGL classes lit', (backend) => {
+  it.each(Object.keys(CASES))('%s, a point and a directional light: p99 ≤ 2/255, max ≤ 8/255', async (name) => {
+    const c = CASES[name as keyof typeof CASES];
+    const spec = scene(c.material);
+    const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLLitSurface', { surface: c.surface, spec }));
+    const gpu = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: c.surface, spec, backend }));
+    const s = pixelStats(gl, gpu);
+    console.log('FIGURE', backend, 'lit', name, formatStats(s));
+    expect(s.coverage, 'the sphere covers the image').toBeGreaterThan(0.3);
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
+  });
+
+  it.each(['pattern', 'texture'] as const)('the lit %s is lit: taking away the directional or the point light moves the picture', async (surface) => {
+    const material = surface === 'pattern' ? { ...PATTERN, ...SURFACE } : SURFACE;
+    const draw = (lights: LightSpec[]) => h.call<EncodedPixels>('renderNodeLitSurface', { surface, spec: scene(material, lights), backend }).then(decodePixels);
+    const all = await draw(LIGHTS);
+    for (const kind of ['directional', 'point'] as const) {
+      const without = await draw(LIGHTS.filter((l) => l.kind !== kind));
+      expect(pixelStats(all, without).max, `without the ${kind} light`).toBeGreaterThan(24);
+    }
+  });
+
+  // On native WebGPU the derivative modes ('box', 'fwidth') differ from WebGL at a few pixels of the
+  // sphere's silhouette, lit or not (the 2×2 quads there are half outside the triangles; measured
+  // unlit: max 23/255, p99 1/255). Lighting must add nothing to that: the lit picture's worst pixel
+  // within 2/255 of the unlit one's, p99 on the bar.
+  it.each(['box', 'fwidth'])("pattern with '%s' AA lit: p99 ≤ 2/255, worst pixel no worse than unlit + 2/255", async (antialias) => {
+    const spec = scene({ ...SURFACE, pattern: 'stripes', antialias, frequency: 6, width: 0.4 });
+    const stats = async (lit: boolean) => {
+      const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLLitSurface', { surface: 'pattern', spec, lit }));
+      const gpu = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'pattern', spec, lit, backend }));
+      return pixelStats(gl, gpu);
+    };
+    const [lit, unlit] = [await stats(true), await stats(false)];
+    console.log('FIGURE', backend, 'lit', antialias, formatStats(lit), '| unlit', formatStats(unlit));
+    expect(lit.coverage).toBeGreaterThan(0.3);
+    expect(lit.p99, formatStats(lit)).toBeLessThanOrEqual(2);
+    expect(lit.max, `lit ${formatStats(lit)}; unlit ${formatStats(unlit)}`).toBeLessThanOrEqual(Math.max(8, unlit.max + 2));
+  });
+});
