@@ -1,7 +1,8 @@
 // `lit: true` under WebGPURenderer: PatternNodeMaterial and TextureNodeMaterial light their
 // surface colour with PhongModelNodeMaterial's lighting, and draw what PatternMaterial and
 // TextureMaterial draw lit on WebGLRenderer, on the forceWebGL and the native WebGPU backend:
-// p99 ≤ 2/255, max ≤ 8/255 (issue 19's bar), under a point and a directional light.
+// p99 ≤ 2/255, max ≤ 8/255 (issue 19's bar), under a point and a directional light. The texture
+// is mip-mapped and read trilinearly (test/browser/webgpu/scenes/phongNode.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
@@ -40,6 +41,7 @@ const CASES = {
   'pattern, a fixed point light': { surface: 'pattern', material: { ...PATTERN, ...SURFACE, fixedLights: [{ type: 'point', frame: 'world', position: [0.5, 2, 1.5], color: '#66aaff', intensity: 2, distance: 6, decay: 1.5 }] } },
   'texture, Blinn': { surface: 'texture', material: { ...SURFACE } },
   "texture, brdf 'three'": { surface: 'texture', material: { ...SURFACE, brdf: 'three' } },
+  'texture, explicit level 2, Phong': { surface: 'texture', material: { ...SURFACE, lod: 'level', level: 2, specularModel: 'phong' } },
 } as const;
 
 describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPURenderer (%s backend) against the WebGL classes lit', (backend) => {
@@ -55,6 +57,14 @@ describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPU
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
   });
 
+  it('the level controls are seen lit: level 4 is far from level 0', async () => {
+    const draw = (level: number) => {
+      const spec = scene({ ...SURFACE, lod: 'level', level });
+      return h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'texture', spec, backend }).then(decodePixels);
+    };
+    expect(pixelStats(await draw(0), await draw(4)).max).toBeGreaterThan(24);
+  });
+
   it.each(['pattern', 'texture'] as const)('the lit %s is lit: taking away the directional or the point light moves the picture', async (surface) => {
     const material = surface === 'pattern' ? { ...PATTERN, ...SURFACE } : SURFACE;
     const draw = (lights: LightSpec[]) => h.call<EncodedPixels>('renderNodeLitSurface', { surface, spec: scene(material, lights), backend }).then(decodePixels);
@@ -65,19 +75,25 @@ describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPU
     }
   });
 
-  // On native WebGPU the derivative modes ('box', 'fwidth') differ from WebGL at a few pixels of the
-  // sphere's silhouette, lit or not (the 2×2 quads there are half outside the triangles; measured
-  // unlit: max 23/255, p99 1/255). Lighting must add nothing to that: the lit picture's worst pixel
-  // within 2/255 of the unlit one's, p99 on the bar.
-  it.each(['box', 'fwidth'])("pattern with '%s' AA lit: p99 ≤ 2/255, worst pixel no worse than unlit + 2/255", async (antialias) => {
-    const spec = scene({ ...SURFACE, pattern: 'stripes', antialias, frequency: 6, width: 0.4 });
+  // On native WebGPU what reads screen-space derivatives (the pattern's 'box' and 'fwidth', the
+  // texture's automatic level) differs from WebGL at a few pixels of the sphere's silhouette, lit or
+  // not (the 2×2 quads there are half outside the triangles; measured unlit: max 23/255, p99 1/255).
+  // Lighting must add nothing to that: the lit picture's worst pixel within 2/255 of the unlit one's.
+  const DERIVATIVE_CASES = {
+    "pattern, 'box' AA": { surface: 'pattern', material: { ...SURFACE, pattern: 'stripes', antialias: 'box', frequency: 6, width: 0.4 } },
+    "pattern, 'fwidth' AA": { surface: 'pattern', material: { ...SURFACE, pattern: 'stripes', antialias: 'fwidth', frequency: 6, width: 0.4 } },
+    'texture, LOD bias 1.5, Gouraud': { surface: 'texture', material: { ...SURFACE, bias: 1.5, shading: 'vertex' } },
+  } as const;
+  it.each(Object.keys(DERIVATIVE_CASES))('%s, lit: p99 ≤ 2/255, worst pixel no worse than unlit + 2/255', async (name) => {
+    const c = DERIVATIVE_CASES[name as keyof typeof DERIVATIVE_CASES];
+    const spec = scene(c.material);
     const stats = async (lit: boolean) => {
-      const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLLitSurface', { surface: 'pattern', spec, lit }));
-      const gpu = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'pattern', spec, lit, backend }));
+      const gl = decodePixels(await h.call<EncodedPixels>('renderWebGLLitSurface', { surface: c.surface, spec, lit }));
+      const gpu = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: c.surface, spec, lit, backend }));
       return pixelStats(gl, gpu);
     };
     const [lit, unlit] = [await stats(true), await stats(false)];
-    console.log('FIGURE', backend, 'lit', antialias, formatStats(lit), '| unlit', formatStats(unlit));
+    console.log('FIGURE', backend, 'lit', name, formatStats(lit), '| unlit', formatStats(unlit));
     expect(lit.coverage).toBeGreaterThan(0.3);
     expect(lit.p99, formatStats(lit)).toBeLessThanOrEqual(2);
     expect(lit.max, `lit ${formatStats(lit)}; unlit ${formatStats(unlit)}`).toBeLessThanOrEqual(Math.max(8, unlit.max + 2));

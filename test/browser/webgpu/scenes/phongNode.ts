@@ -1,7 +1,7 @@
 // One lighting scene (test/shared/lightingScene) drawn by WebGLRenderer with PhongModelMaterial,
 // and by WebGPURenderer with PhongModelNodeMaterial or three's MeshPhongNodeMaterial; and the
 // lit pattern and texture (PatternMaterial / TextureMaterial and their node classes) in it.
-import { Fog, type Material, type Scene } from 'three';
+import { Fog, LinearMipmapLinearFilter, type Material, type Scene } from 'three';
 import { MeshPhongNodeMaterial } from 'three/webgpu';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
@@ -62,7 +62,15 @@ type LitSurfaceArgs = { surface: 'pattern' | 'texture'; spec: LightingSceneSpec;
 
 function litOptions(args: LitSurfaceArgs) {
   const material = { ...args.spec.material, lit: args.lit ?? true };
-  return args.surface === 'texture' ? { ...material, map: makeTexture() } : material;
+  return args.surface === 'texture' ? { ...material, map: mipmappedTexture() } : material;
+}
+
+/** The scene's texture with mip-maps, read trilinearly: the level controls have levels to pick. */
+function mipmappedTexture() {
+  const map = makeTexture();
+  map.generateMipmaps = true;
+  map.minFilter = LinearMipmapLinearFilter;
+  return map;
 }
 
 /** WebGLRenderer, PatternMaterial or TextureMaterial with `lit: true` (unless `lit` says otherwise). */
