@@ -57,6 +57,15 @@ describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPU
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(8);
   });
 
+  it.each([true, false])('lit switched to %s on a drawn material draws what a new one draws', async (lit) => {
+    const spec = scene({ ...PATTERN, ...SURFACE });
+    const fresh = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'pattern', spec, lit, backend }));
+    const switched = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'pattern', spec, lit, backend, switchLit: true }));
+    const other = decodePixels(await h.call<EncodedPixels>('renderNodeLitSurface', { surface: 'pattern', spec, lit: !lit, backend }));
+    expect(pixelStats(fresh, switched).max).toBe(0);
+    expect(pixelStats(fresh, other).max, 'lit and unlit differ').toBeGreaterThan(24);
+  });
+
   it('the level controls are seen lit: level 4 is far from level 0', async () => {
     const draw = (level: number) => {
       const spec = scene({ ...SURFACE, lod: 'level', level });

@@ -83,10 +83,17 @@ export function renderWebGLLitSurface(args: LitSurfaceArgs) {
 }
 
 /** WebGPURenderer on a backend, PatternNodeMaterial or TextureNodeMaterial with `lit: true` (unless `lit` says otherwise). */
-export async function renderNodeLitSurface(args: LitSurfaceArgs & { backend: Backend }) {
+export async function renderNodeLitSurface(args: LitSurfaceArgs & { backend: Backend; switchLit?: boolean }) {
   const r = await gpuRenderer(args.backend, args.spec.size, args.spec.size);
-  const material = args.surface === 'texture' ? new TextureNodeMaterial(litOptions(args) as never) : new PatternNodeMaterial(litOptions(args) as never);
+  const options = litOptions(args);
+  const material = args.surface === 'texture' ? new TextureNodeMaterial(options as never) : new PatternNodeMaterial(options as never);
   const { scene, camera, mesh } = buildLightingScene(args.spec, material);
+  if (args.switchLit) {
+    // drawn once with the other `lit`, then switched on the live material: the shader must follow
+    material.lit = !options.lit as never;
+    renderCanvas(r, scene, camera);
+    material.lit = options.lit as never;
+  }
   const pixels = renderCanvas(r, scene, camera);
   dispose(material, mesh);
   return pixels;
