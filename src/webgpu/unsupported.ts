@@ -1,4 +1,4 @@
-// The options of PhongModelMaterial that PhongModelNodeMaterial accepts (the same schema) but does
+// The lighting options of the WebGL classes that our node classes accept (the same schemas) but do
 // not draw yet; each says so once, in words, rather than drawing something else in silence.
 import type { ParamValue } from '../params/schema';
 
@@ -7,11 +7,12 @@ const NOT_YET: Record<string, (v: ParamValue) => boolean> = {
 };
 const warned = new Set<string>();
 
-export function warnUnsupported(name: string, value: ParamValue): void {
-  if (!NOT_YET[name]?.(value) || warned.has(name)) return;
-  warned.add(name);
+export function warnUnsupported(name: string, value: ParamValue, owner = 'PhongModelNodeMaterial'): void {
+  const key = `${owner}.${name}`;
+  if (!NOT_YET[name]?.(value) || warned.has(key)) return;
+  warned.add(key);
   const shown = Array.isArray(value) ? `${value.length} of them` : JSON.stringify(value);
-  console.warn(`shading-lab: PhongModelNodeMaterial does not draw ${name} (${shown}) yet (docs/webgpu.md); the option is kept, the default is drawn.`);
+  console.warn(`shading-lab: ${owner} does not draw ${name} (${shown}) yet (docs/webgpu.md); the option is kept, the default is drawn.`);
 }
 
 /** Gouraud is the classic model's: brdf 'three' with shading 'vertex' is drawn per fragment. */

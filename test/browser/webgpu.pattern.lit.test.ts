@@ -3,7 +3,9 @@
 // TextureMaterial draw lit on WebGLRenderer, on the forceWebGL and the native WebGPU backend:
 // p99 ≤ 2/255, max ≤ 8/255 (issue 19's bar), under a point and a directional light. The texture
 // is mip-mapped and read trilinearly (test/browser/webgpu/scenes/phongNode.ts).
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
+import { PatternNodeMaterial } from '../../src/webgpu/PatternNodeMaterial';
+import { TextureNodeMaterial } from '../../src/webgpu/TextureNodeMaterial';
 import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
 import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
@@ -106,5 +108,25 @@ describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPU
     expect(lit.coverage).toBeGreaterThan(0.3);
     expect(lit.p99, formatStats(lit)).toBeLessThanOrEqual(2);
     expect(lit.max, `lit ${formatStats(lit)}; unlit ${formatStats(unlit)}`).toBeLessThanOrEqual(Math.max(8, unlit.max + 2));
+  });
+});
+
+// Node side: what is not drawn yet says so, in the class's own name.
+describe('lit node pattern and texture materials: the lighting option not drawn yet', () => {
+  it.each([
+    ['PatternNodeMaterial', () => new PatternNodeMaterial({ lit: true, debugView: 'lightCount' })],
+    ['TextureNodeMaterial', () => new TextureNodeMaterial({ lit: true, debugView: 'lightCount' })],
+  ])('%s warns once that debugView is not drawn, and keeps it', (owner, make) => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => {});
+    try {
+      const m = make();
+      make();
+      const ours = warn.mock.calls.filter((c) => String(c[0]).includes('debugView'));
+      expect(ours).toHaveLength(1);
+      expect(String(ours[0][0])).toContain(`${owner} does not draw debugView ("lightCount")`);
+      expect(m.debugView).toBe('lightCount');
+    } finally {
+      warn.mockRestore();
+    }
   });
 });

@@ -12,6 +12,7 @@ import { threeFieldsFromJSON } from '../../params/threeJSON';
 import { assignThreeParameter, MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../../materials/optionsJSON';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from '../schemaOptions';
+import { warnUnsupported } from '../unsupported';
 import { assignPhongVariants, gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from '../classicLit';
 
 type V3 = Node<'vec3'>;
@@ -83,6 +84,7 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
     if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) this.needsUpdate = true;
     this.params[name] = value;
     this.applyParam(name, value);
+    warnUnsupported(name, value, this.owner);
     const spec = this.schema[name];
     if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
   }
