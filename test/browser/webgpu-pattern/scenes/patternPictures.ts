@@ -5,7 +5,7 @@ import { PatternNodeMaterial } from '../../../../src/webgpu/PatternNodeMaterial'
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 import { patternBuildPlane, type PlaneSceneArgs } from '../../../../tools/page/patternPlane';
 import { rendererFor, type Backend } from '../renderers';
-import { renderCanvas } from '../readCanvas';
+import { renderCanvas } from '../../webgpu/readCanvas';
 
 /** WebGLRenderer, PatternMaterial. */
 export function patternPictureGL(args: PlaneSceneArgs): EncodedPixels {

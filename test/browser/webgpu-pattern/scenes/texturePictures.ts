@@ -8,7 +8,7 @@ import { checkerboardTexture } from '../../../../src/textures/checkerboard';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 import { patternBuildPlane, type PlaneView } from '../../../../tools/page/patternPlane';
 import { rendererFor, type Backend } from '../renderers';
-import { renderCanvas } from '../readCanvas';
+import { renderCanvas } from '../../webgpu/readCanvas';
 
 export interface TexturePictureArgs {
   width: number;
