@@ -7,7 +7,7 @@ import type { BenchContext } from './lib/context';
 import { writeBenchResults } from './lib/provenance';
 import { formatRatio, roundRatio } from './lib/rounds';
 import { markdownTable, median } from './lib/stats';
-import { fiveLightScene } from '../test/browser/webgpu/kit/scenes';
+import { fiveLightScene } from '../tools/page/fiveLightScene';
 import type { PhongCostCase, SequenceStep, WebGPULighting } from './page/scenes/webgpuBench';
 
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 3);

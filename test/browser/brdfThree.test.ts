@@ -1,7 +1,7 @@
 import { Color } from 'three';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { add, dot, normalize, scale, sub, type Vec3 } from '../../src/reference/vec3';
-import type { LightingSceneSpec } from '../shared/lightingScene';
+import type { LightingSceneSpec } from '../../tools/page/lightingScene';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
 import { compare } from './lighting/compare';
 import { surfaceReference } from './lighting/reference';

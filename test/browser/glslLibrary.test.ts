@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
 import { compare, diffImages } from './lighting/compare';
 import { fragmentReference } from './lighting/reference';
-import type { LightingSceneSpec } from '../shared/lightingScene';
+import type { LightingSceneSpec } from '../../tools/page/lightingScene';
 import { GLSL_SOURCES } from '../../src/materials/glslSources';
 
 let h: HarnessPage;

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage } from './harness/page';
 import { compare, diffImages } from './lighting/compare';
 import { fragmentReference } from './lighting/reference';
-import type { LightingSceneSpec, LightSpec } from '../shared/lightingScene';
+import type { LightingSceneSpec, LightSpec } from '../../tools/page/lightingScene';
 
 let h: HarnessPage;
 beforeAll(async () => {

@@ -2,7 +2,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { decodePixels, openHarness, type EncodedPixels, type HarnessPage, type Pixels } from './harness/page';
 import { compare, diffImages } from './lighting/compare';
 import { fragmentReference, vertexReference } from './lighting/reference';
-import type { LightingSceneSpec, LightSpec, V3 } from '../shared/lightingScene';
+import type { LightingSceneSpec, LightSpec, V3 } from '../../tools/page/lightingScene';
 
 // GPU pixels against the reference (test/browser/lighting/reference.ts: its own light model,
 // sharing no code with the library): within 2/255 per channel on ≥ 99% of the probe's

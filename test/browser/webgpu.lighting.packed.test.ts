@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
 import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
-import { fiveLightScene } from './webgpu/kit/scenes';
+import { fiveLightScene } from '../../tools/page/fiveLightScene';
 
 let h: HarnessPage;
 beforeAll(async () => {

@@ -8,7 +8,7 @@ import { TSL_CASES } from './webgpu/kit/tslCases';
 import { mulberry32 } from '../shared/random';
 import { decodePixels, type EncodedPixels } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
-import { fiveLightScene } from './webgpu/kit/scenes';
+import { fiveLightScene } from '../../tools/page/fiveLightScene';
 
 let h: HarnessPage;
 beforeAll(async () => {

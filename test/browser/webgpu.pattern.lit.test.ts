@@ -9,7 +9,7 @@ import { TextureNodeMaterial } from '../../src/webgpu/TextureNodeMaterial';
 import { assertWebGPU, decodePixels, type EncodedPixels, type HarnessPage } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
 import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
-import type { LightingSceneSpec, LightSpec } from '../shared/lightingScene';
+import type { LightingSceneSpec, LightSpec } from '../../tools/page/lightingScene';
 
 let h: HarnessPage;
 beforeAll(async () => {

@@ -8,8 +8,8 @@ import { DynamicLighting } from 'three/addons/lighting/DynamicLighting.js';
 import { Lighting, MeshPhongNodeMaterial, WebGPURenderer } from 'three/webgpu';
 import { PackedLighting } from '../../../src/webgpu/PackedLighting';
 import { PhongModelNodeMaterial } from '../../../src/webgpu/PhongModelNodeMaterial';
-import type { LightingSceneSpec } from '../../../test/shared/lightingScene';
-import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../../../test/browser/webgpu/lightSequence';
+import type { LightingSceneSpec } from '../../../tools/page/lightingScene';
+import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../../../tools/page/webgpuLightSequence';
 
 export type WebGPULighting = 'three' | 'dynamic' | 'packed';
 

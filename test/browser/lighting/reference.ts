@@ -3,7 +3,7 @@
 // from three's light objects and shaded by this folder's own model (lightModel.ts), the
 // output encoded by three's transfer functions written out (output.ts).
 import { Vector3, Vector4, type OrthographicCamera } from 'three';
-import { makeCamera, makeGeometry, makeLight, TEXTURE_SIZE, textureData, type LightingSceneSpec } from '../../shared/lightingScene';
+import { makeCamera, makeGeometry, makeLight, TEXTURE_SIZE, textureData, type LightingSceneSpec } from '../../../tools/page/lightingScene';
 import { fixedLightAsThree, modelLights, modelSurface, shadeModel, type ModelLights } from './lightModel';
 import { decodeSrgb, srgb8 as toSRGB8 } from '../../shared/srgb';
 import { add, dot, mul, normalize, scale, sub, type Vec3 } from './vec';

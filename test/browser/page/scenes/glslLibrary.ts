@@ -2,7 +2,7 @@
 // its chunks (the README's example), and every chunk compiled on its own.
 import { Color, Mesh, OrthographicCamera, PlaneGeometry, Scene, ShaderMaterial, Vector3 } from 'three';
 import { registerShadingLabChunks } from '../../../../src/materials/glslChunks';
-import { buildLightingScene, makeLight, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, makeLight, type LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 /** The README's example ("The GLSL library"), word for word but for where the values come from. */

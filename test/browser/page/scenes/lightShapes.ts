@@ -1,6 +1,6 @@
 import { MeshPhongMaterial } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { buildLightingScene, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, type LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 
 const sleep = (ms: number) => new Promise((resolve) => setTimeout(resolve, ms));

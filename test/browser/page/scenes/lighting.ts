@@ -1,6 +1,6 @@
 import { ACESFilmicToneMapping, AgXToneMapping, AmbientLight, BatchedMesh, Bone, BufferAttribute, Color, Euler, HemisphereLight, InstancedMesh, LinearSRGBColorSpace, LinearToneMapping, Matrix4, Mesh, MeshBasicMaterial, MeshPhongMaterial, NeutralToneMapping, NoToneMapping, OrthographicCamera, PlaneGeometry, ReinhardToneMapping, Scene, SRGBColorSpace, type BufferGeometry, type Object3D, type ToneMapping, PointLight, Quaternion, Skeleton, SkinnedMesh, SpotLight, Vector3, type Material } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
-import { buildLightingScene, colorAttribute, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, colorAttribute, makeTexture, type LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 
 function materialFor(spec: LightingSceneSpec): PhongModelMaterial {

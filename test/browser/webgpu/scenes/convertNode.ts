@@ -14,7 +14,7 @@ import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { convertToPhongModel } from '../../../../src/materials/convert/toPhongModel';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { convertToPhongModelNode } from '../../../../src/webgpu/convertToPhongModelNode';
-import { makeTexture } from '../../../shared/lightingScene';
+import { makeTexture } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 import { gpuRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';

@@ -5,10 +5,10 @@ import { DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry } from 't
 import { Lighting, WebGPURenderer } from 'three/webgpu';
 import { PackedLighting } from '../../../../src/webgpu/PackedLighting';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
-import type { LightingSceneSpec } from '../../../shared/lightingScene';
+import type { LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import type { EncodedPixels } from '../../../../tools/page/gl';
 import type { Backend } from '../gpu';
-import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../lightSequence';
+import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../../../../tools/page/webgpuLightSequence';
 import { renderCanvas } from '../readCanvas';
 
 const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));

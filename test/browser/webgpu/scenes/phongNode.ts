@@ -9,7 +9,7 @@ import { PatternMaterial } from '../../../../src/materials/PatternMaterial';
 import { TextureMaterial } from '../../../../src/materials/TextureMaterial';
 import { PatternNodeMaterial } from '../../../../src/webgpu/PatternNodeMaterial';
 import { TextureNodeMaterial } from '../../../../src/webgpu/TextureNodeMaterial';
-import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, makeTexture, type LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 import { gpuRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';

@@ -4,7 +4,7 @@ import { Color, Vector3 } from 'three';
 import { MeshBasicNodeMaterial } from 'three/webgpu';
 import { cameraPosition, normalWorld, positionWorld, uniform, vec4 } from 'three/tsl';
 import { slBlinnSpecular, slLambert } from '../../../../src/tsl';
-import { buildLightingScene, type LightingSceneSpec } from '../../../shared/lightingScene';
+import { buildLightingScene, type LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import { gpuRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';
 

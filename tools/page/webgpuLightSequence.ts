@@ -2,8 +2,8 @@
 // builds are counted over it: shared so both measure the same changes. Page side only.
 import { Color, DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry, type Light, type Scene } from 'three';
 import { MeshBasicNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial, NodeMaterial } from 'three/webgpu';
-import { PhongModelNodeMaterial } from '../../../src/webgpu/PhongModelNodeMaterial';
-import { buildLightingScene, type LightingSceneSpec } from '../../shared/lightingScene';
+import { PhongModelNodeMaterial } from '../../src/webgpu/PhongModelNodeMaterial';
+import { buildLightingScene, type LightingSceneSpec } from './lightingScene';
 
 // Every node material build, by material type: NodeMaterial.build runs once per render object built.
 const builds = new Map<string, number>();

@@ -1,5 +1,5 @@
 // The Node side's lighting scenes for the WebGPU tests.
-import type { LightingSceneSpec, LightSpec } from '../../../shared/lightingScene';
+import type { LightingSceneSpec, LightSpec } from './lightingScene';
 
 /** One light of each of three's five kinds that both renderers' classic model reads. */
 export const FIVE_LIGHTS: LightSpec[] = [
