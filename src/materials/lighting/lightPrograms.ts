@@ -26,6 +26,7 @@ export class LightPrograms {
   private frame = -1;
   private objects: Object3D[] = [];
   private wanted = { key: '', since: 0 };
+  private readonly last: { features: LightPack['features'] | null; loop: string; culling: string; variant: LightVariant | null } = { features: null, loop: '', culling: '', variant: null };
 
   constructor(private readonly material: LitHost) {}
 
@@ -38,7 +39,10 @@ export class LightPrograms {
   /** The variant to draw this pack's lights with, put on the material. */
   choose(pack: LightPack, o: LoopOptions, renderer: WebGLRenderer, scene: Object3D, camera: Camera, object: Object3D): LightVariant {
     this.remember(renderer);
-    const wanted = specialisedVariant(pack.features, o);
+    // the same features and options as the last draw (most draws): the same variant, no lookup
+    const last = this.last;
+    const wanted = last.features === pack.features && last.loop === o.lightLoop && last.culling === o.lightCulling ? last.variant! : specialisedVariant(pack.features, o);
+    Object.assign(last, { features: pack.features, loop: o.lightLoop, culling: o.lightCulling, variant: wanted });
     // the steady state, most draws: the program made for these lights draws already
     if (wanted.key === this.drawn?.key && this.compiled.has(wanted.key)) {
       this.seen(renderer, object);
