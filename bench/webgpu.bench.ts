@@ -1,5 +1,5 @@
 // npm run bench -- webgpu: WebGPURenderer on native WebGPU. (1) The PackedLighting test's light
-// sequence (test/browser/webgpu/lightSequence.ts) under three's lighting, three's DynamicLighting
+// sequence (tools/page/webgpuLightSequence.ts) under three's lighting, three's DynamicLighting
 // addon and PackedLighting: node-material builds per step and the frame times. (2) The frame cost
 // of PhongModelNodeMaterial (brdf 'three') under PackedLighting against MeshPhongNodeMaterial under
 // three's lighting. Interleaved rounds so drift hits all alike; ratios with their spread over rounds.
@@ -111,7 +111,7 @@ WebGPURenderer on its native WebGPU backend (\`renderer.backend.isWebGPUBackend\
 
 ## The light sequence
 
-The PackedLighting test's scene and sequence (test/browser/webgpu/lightSequence.ts: five lights, a PhongModelNodeMaterial sphere with MeshPhongNodeMaterial, MeshStandardNodeMaterial and MeshBasicNodeMaterial ones beside it). Per step: node-material builds the change caused / ms of the frame right after it (the one that rebuilds) / median ms of the ${STEADY_FRAMES} frames after that; medians over rounds. Pictures are not compared here: test/browser/webgpu.lighting.packed.test.ts checks PackedLighting's against three's; DynamicLighting's are not checked.
+The PackedLighting test's scene and sequence (tools/page/webgpuLightSequence.ts: five lights, a PhongModelNodeMaterial sphere with MeshPhongNodeMaterial, MeshStandardNodeMaterial and MeshBasicNodeMaterial ones beside it). Per step: node-material builds the change caused / ms of the frame right after it (the one that rebuilds) / median ms of the ${STEADY_FRAMES} frames after that; medians over rounds. Pictures are not compared here: test/browser/webgpu.lighting.packed.test.ts checks PackedLighting's against three's; DynamicLighting's are not checked.
 
 ${sequenceTable(sequences)}
 

@@ -1,4 +1,4 @@
-// One lighting scene (test/shared/lightingScene) drawn by WebGLRenderer with PhongModelMaterial,
+// One lighting scene (tools/page/lightingScene) drawn by WebGLRenderer with PhongModelMaterial,
 // and by WebGPURenderer with PhongModelNodeMaterial or three's MeshPhongNodeMaterial; and the
 // lit pattern and texture (PatternMaterial / TextureMaterial and their node classes) in it.
 import { Fog, LinearMipmapLinearFilter, type Material, type Scene } from 'three';
