@@ -238,11 +238,9 @@ describe('the Exercises page bounds the loops of what it grades', () => {
 });
 
 describe('a draft that was being checked when the page died is not run again on load', () => {
-  it('held with a message and a Run button; the button checks it and the guard gives its verdict in words', async () => {
-    const { page } = lab;
-    const code = FORMS[0].code;
-    // as a page that froze in the check leaves it: the draft saved, the check's mark still set
-    // (the mark as inFlight's begin() writes it, computed here with a stand-in store)
+  /** Leaves `code` as a page that froze in its check leaves it (the draft saved, the check's mark still set), and reloads. */
+  async function loadHeld(page: Page, code: ShaderPair): Promise<void> {
+    // the mark as inFlight's begin() writes it, computed here with a stand-in store
     const marks = new Map<string, string>();
     inFlight({ getItem: (k) => marks.get(k) ?? null, setItem: (k, v) => void marks.set(k, v), removeItem: (k) => void marks.delete(k) }, IN_FLIGHT_PREFIX).begin(
       `built-in/${EX.id}`,
@@ -258,6 +256,24 @@ describe('a draft that was being checked when the page died is not run again on 
     );
     await reload(page, `#/exercises?ex=${EX.id}`);
     expect(await graded(page, EX.id)).toBe('held');
+  }
+  /** Presses Run on the held draft: the verdict, and the page's longest gap meanwhile. */
+  async function runHeld(page: Page) {
+    await resetMonitor(page);
+    await page.evaluate(() => delete document.body.dataset.graded);
+    await page.getByRole('button', { name: 'Run the check' }).click();
+    return { status: await graded(page, EX.id), ...(await monitor(page)) };
+  }
+
+  it('held with a message and a Run button; the button checks it and the guard gives its verdict in words', async () => {
+    const { page } = lab;
+    // Run on a fresh load is the new context's first check (its first compiles are the
+    // rasteriser's slowest): a correct held draft's Run is the baseline, as in the draft case
+    await loadHeld(page, EX.solution);
+    const correct = await runHeld(page);
+    expect(correct.status).toBe('pass');
+    const code = FORMS[0].code;
+    await loadHeld(page, code);
     // no check ran: the state is still held a moment later, nothing was drawn as yours
     await page.waitForTimeout(1500);
     expect(await page.evaluate(() => document.body.dataset.graded)).toBe(`${EX.id}:held`);
@@ -266,12 +282,12 @@ describe('a draft that was being checked when the page died is not run again on 
     expect((await page.locator('.ex-editor-fragment .cm-line').allTextContents()).join('\n')).toBe(code.fragment);
     const run = page.getByRole('button', { name: 'Run the check' });
     await expect(run.isVisible()).resolves.toBe(true);
-    await resetMonitor(page);
-    await page.evaluate(() => delete document.body.dataset.graded);
-    await run.click();
-    expect(await graded(page, EX.id)).toBe('error');
+    const m = await runHeld(page);
+    const bound = Math.max(gapBound(), 2 * correct.gap);
+    console.log(`guard [exercises, held] ${FORMS[0].name}: longest gap after Run ${m.gap} ms; a correct held draft's Run ${correct.gap} ms; bound ${bound} ms`);
+    expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
-    expect((await monitor(page)).gap).toBeLessThan(gapBound());
+    expect(m.gap).toBeLessThan(bound);
     expect(await run.isVisible()).toBe(false);
     // the verdict cleared the mark: a reload checks the draft again (and the guard stops it again)
     expect(await page.evaluate((k) => Object.keys(localStorage).filter((x) => x.startsWith(k)), `${IN_FLIGHT_PREFIX}:checking:`)).toEqual([]);
