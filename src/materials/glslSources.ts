@@ -33,6 +33,7 @@ import phongLight from '../glsl/lighting/phongLight.glsl?raw';
 import phongLightSlot from '../glsl/lighting/phongLightSlot.glsl?raw';
 import phongPackedLight from '../glsl/lighting/phongPackedLight.glsl?raw';
 import phongShapedLight from '../glsl/lighting/phongShapedLight.glsl?raw';
+import sRGBTransferOETF from '../glsl/lighting/sRGBTransferOETF.glsl?raw';
 import phongSceneLights from '../glsl/lighting/phongSceneLights.glsl?raw';
 import phongSpecular from '../glsl/lighting/phongSpecular.glsl?raw';
 import probeIrradiance from '../glsl/lighting/probeIrradiance.glsl?raw';
@@ -83,7 +84,7 @@ export const LIGHTING_SOURCES: Readonly<Record<string, string>> = {
   blinnSpecular, clusterIndex, cutoffWindow, diffuseBrdf, distanceAttenuation, eyeVectorView, eyeVectorWorld,
   hemisphereAmbient, lambert, lightSums, phongLight, phongLightSlot, phongPackedLight, phongSceneLights,
   phongShapedLight, phongSpecular,
-  probeIrradiance, specularBrdf, specularTerm, spotAttenuation,
+  probeIrradiance, specularBrdf, specularTerm, spotAttenuation, sRGBTransferOETF,
 };
 
 /** The patterns in every mode (src/glsl/pattern). */

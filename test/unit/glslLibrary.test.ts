@@ -180,7 +180,7 @@ const modules = new Map(Object.entries(REFERENCE).map(([k, m]) => [moduleName(k)
 // Exported from src/reference but no GLSL function's twin, each for its reason: a module, or module#name.
 const NOT_TWINS: [string[], string][] = [
   [['vec3', 'aa/vec2'], "GLSL's built-ins (dot, mix, step, reflect …), so the twins read like the GLSL"],
-  [['output'], "three's output colour-space conversion (colorspace_fragment), after our shaders"],
+  [['output#linearToSRGB', 'output#toSRGB8', 'output#srgbToLinear'], "three's output colour-space conversion (colorspace_fragment) and its inverse, for references and readback"],
   [['lighting/hemisphereIrradiance#hemisphereIrradiance'], "three's HemisphereLight: the spec the folding into slHemisphereAmbient is tested against"],
   [['lighting/phongModel#phongTerms', 'lighting/phongModel#phongColor'], "what the material does with the sums (litShaders.ts, through three's reflectedLight)"],
   [['lighting/lightShape#lightShape'], "which shape slPhongShapedLight is compiled for: read from a packed light on the CPU when a program is chosen"],

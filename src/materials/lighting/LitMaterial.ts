@@ -9,6 +9,7 @@ import { MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './ligh
 import { lightPackFor, releaseLightPacks } from './packPool';
 import { litFragmentShader, litVertexShader, type SurfaceChunks } from './litShaders';
 import { createThreeUniforms, refreshThreeUniforms, type ThreeFields } from './threeUniforms';
+import { encodeOutputOnCompile } from './outputEncoding';
 
 const PROGRAM_DEFINES: Record<string, (v: ParamValue) => [string, boolean]> = {
   specularModel: (v) => ['SL_SPECULAR_PHONG', v === 'phong'],
@@ -45,6 +46,11 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   /** Set by the background compiler around its warm-up draw (backgroundCompile.ts). */
   declare warming: boolean;
   declare readonly isLitMaterial: true;
+
+  static {
+    // the sRGB output without pow() (outputEncoding.ts), after a user's own onBeforeCompile
+    encodeOutputOnCompile(this.prototype);
+  }
 
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
     super(owner, schema, options, threeParameters);

@@ -412,6 +412,7 @@ ${FRAGMENT_LIGHTING_PARS}
 #include <specularmap_pars_fragment>
 #include <logdepthbuf_pars_fragment>
 #include <clipping_planes_pars_fragment>
+#include <sl_sRGBTransferOETF>
 ${surface.fragmentPars ?? ''}
 void main() {
   vec4 diffuseColor = vec4( diffuse, opacity );

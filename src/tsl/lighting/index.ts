@@ -14,3 +14,4 @@ export { slDiffuseBrdf, slSpecularBrdf, type Brdf } from './brdf';
 export { slPhongLight, type SlLightSums, type SlPhongOptions } from './phongLight';
 export { slPhongPackedLight, slPackedLightIncidence } from './phongPackedLight';
 export { slPhongShapedLight, slShapedLightIncidence } from './phongShapedLight';
+export { slSRGBTransferOETF } from './sRGBTransferOETF';

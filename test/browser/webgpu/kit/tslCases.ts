@@ -12,6 +12,7 @@ import { phongSpecular } from '../../../../src/reference/lighting/phongSpecular'
 import { phongPackedLight, type PackedLight } from '../../../../src/reference/lighting/sceneLights';
 import { spotAttenuation } from '../../../../src/reference/lighting/spotAttenuation';
 import { dot, type Vec3 } from '../../../../src/reference/vec3';
+import { sRGBTransferOETF } from '../../../../src/reference/output';
 
 type Rand = () => number;
 type V4 = [number, number, number, number];
@@ -90,6 +91,11 @@ const phongTwoSided: PhongOptions = { specularModel: 'phong', twoSided: true };
 
 /** Case generators by the page's case name (test/browser/webgpu/scenes/tslLighting.ts). */
 export const TSL_CASES: Record<string, (r: Rand) => TslCase> = {
+  // linear values around the curve's range, negatives and past 1 included
+  slSRGBTransferOETF: (r) => {
+    const c: V4 = [range(r, -0.05, 1.3), range(r, 0, 0.01), range(r, 0, 1), range(r, 0, 1)];
+    return { slots: [c], expected: [sRGBTransferOETF(c[0]), sRGBTransferOETF(c[1]), sRGBTransferOETF(c[2])] };
+  },
   slLambert: (r) => {
     const { n, l } = nle(r);
     return { slots: [v4(n), v4(l)], expected: [lambert(n, l)] };

@@ -67,6 +67,7 @@ export const TSL_LIGHTING_CASES: Record<string, Case> = {
   'slPhongPackedLight:blinn.diffuse': { args: PACKED, out: (a) => packedSums(a, classic('blinn')).diffuse },
   'slPhongPackedLight:blinn.specular': { args: PACKED, out: (a) => packedSums(a, classic('blinn')).specular },
   slCutoffWindow: { args: ['float'], out: (a) => sl.slCutoffWindow(a[0] as F) },
+  slSRGBTransferOETF: { args: ['vec4'], out: (a) => sl.slSRGBTransferOETF(a[0] as Node<'vec4'>) },
   ...SHAPED,
 };
 
