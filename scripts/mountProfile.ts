@@ -1,5 +1,5 @@
-// npx tsx scripts/mountProfile.ts <page> [remount]: where a lab page's mount spends its long
-// tasks. A CPU profile (1 ms samples) from the navigation to 1 s after the rendered signal, cut
+// npx tsx scripts/mountProfile.ts <page> [first|remount|leave]: where a lab page's mount spends its long
+// tasks (leave: what going from it to the Teacher page costs). A CPU profile (1 ms samples) from the navigation to 1 s after the rendered signal, cut
 // into runs of busy samples (a run ≈ a task); for each run over 50 ms, the functions that take
 // most of it (inclusive). For finding what to split, not a measure: the bench is that.
 import { chromium } from 'playwright-core';
@@ -21,7 +21,11 @@ try {
   const cdp = await context.newCDPSession(tab);
   await cdp.send('Profiler.enable');
   await cdp.send('Profiler.setSamplingInterval', { interval: 1000 });
-  if (mode === 'remount') {
+  if (mode === 'leave') {
+    // from this page to the Teacher page (no WebGL of its own): what leaving the page costs
+    await cdp.send('Profiler.start');
+    await tab.evaluate(() => (delete document.body.dataset.rendered, (location.hash = '#/teacher')));
+  } else if (mode === 'remount') {
     await tab.evaluate(() => (location.hash = '#/teacher'));
     await tab.waitForFunction(() => document.body?.dataset.rendered === 'teacher', null, { timeout: 180_000 });
     await cdp.send('Profiler.start');
@@ -30,7 +34,7 @@ try {
     await cdp.send('Profiler.start');
     await tab.goto(`${url}/src/lab/index.html?x=${Date.now()}#/${id}`, { waitUntil: 'commit', timeout: 180_000 });
   }
-  await tab.waitForFunction((pid) => document.body?.dataset.rendered === pid, id, { timeout: 180_000 });
+  await tab.waitForFunction((pid) => document.body?.dataset.rendered === pid, mode === 'leave' ? 'teacher' : id, { timeout: 180_000 });
   await tab.waitForTimeout(1000);
   const { profile } = (await cdp.send('Profiler.stop')) as unknown as { profile: Profile };
   const byId = new Map(profile.nodes.map((n) => [n.id, n]));

@@ -112,10 +112,14 @@ describe('leaving a page', () => {
       }
     await go(page, '#/branches');
     expect(await renders(page, 'branches')).toBe(true);
-    const contexts = await page.evaluate(() => (window as unknown as { __contexts: () => { attached: boolean; lost: boolean }[] }).__contexts());
+    // a left page's context is lost once its GPU work is done (glContext.ts releaseRenderer): within seconds
+    type Made = { attached: boolean; lost: boolean }[];
+    await page.waitForFunction(() => (window as unknown as { __contexts: () => Made }).__contexts().every((c) => c.attached || c.lost), null, { timeout: 15_000 }).catch(() => undefined);
+    const contexts = await page.evaluate(() => (window as unknown as { __contexts: () => Made }).__contexts());
     expect(contexts.length).toBeGreaterThan(2 * VIEW_PAGES.length);
     // Exactly one alive: the page on screen's; every detached one was given back.
     expect(contexts.filter((c) => !c.lost)).toEqual([{ attached: true, lost: false }]);
+    expect(contexts.filter((c) => c.attached)).toHaveLength(1);
     expect(tab.console.filter((l) => /Too many active WebGL contexts/.test(l))).toEqual([]);
     expect(tab.errors).toEqual([]);
   });

@@ -69,13 +69,34 @@ export function watchContext(renderer: WebGLRenderer): ContextWatch {
   };
 }
 
+/** How long a released context waits for its GPU work before it is lost regardless. */
+const RELEASE_WAIT_MS = 5000;
+
 /**
- * Gives a renderer's context back to the browser now, after what was made with it is disposed:
+ * Gives a renderer's context back to the browser, after what was made with it is disposed:
  * a long session of page changes would otherwise pile contexts up until the browser drops the
- * oldest ("Too many active WebGL contexts").
+ * oldest ("Too many active WebGL contexts"). The loss waits for the GPU to finish what it was
+ * given (a fence, polled between tasks), then for an idle moment: loseContext() waits for the
+ * GPU in the task, which on a CPU rasteriser was the scene page's last frames, seconds at the
+ * next page's mount.
  */
 export function releaseRenderer(renderer: WebGLRenderer, watch?: ContextWatch): void {
   watch?.dispose();
   renderer.dispose();
-  if (!renderer.getContext().isContextLost()) renderer.forceContextLoss();
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  if (gl.isContextLost()) return;
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  const until = performance.now() + RELEASE_WAIT_MS;
+  const poll = () => {
+    if (gl.isContextLost()) return;
+    if (fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && performance.now() < until) {
+      setTimeout(poll, 20);
+      return;
+    }
+    if (fence) gl.deleteSync(fence);
+    // when the page is idle too: the next page's first frames go first
+    requestIdleCallback(() => gl.isContextLost() || renderer.forceContextLoss(), { timeout: RELEASE_WAIT_MS });
+  };
+  setTimeout(poll, 20);
 }
