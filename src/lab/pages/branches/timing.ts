@@ -128,7 +128,9 @@ export async function measureCosts(
         };
         check();
         if (round < 0) {
-          into(() => wall(gl, draw)); // warms up, untimed
+          // warms up, untimed, one case a task: a CPU rasteriser builds each program's pipeline at its first draw
+          into(() => wall(gl, () => renderer.render(scene, camera)));
+          await nextFrame();
           continue;
         }
         // The query's result is awaited with the target unbound: the GPU's clock counted only the draws.
