@@ -3,6 +3,7 @@ import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { openLab } from './harness/page';
 import type { ShaderPair } from '../../src/course/format';
+import { graded as gradedWithin, typeCode as typeInto } from './exercisesPage';
 
 // issue 17, "done when": a set written only from docs/exercises.md (test/fixtures/docs-only-set.json:
 // a rim light, and a checkerboard without branches, neither in the course) grades in the lab.
@@ -12,18 +13,13 @@ import type { ShaderPair } from '../../src/course/format';
 const FILE = 'test/fixtures/docs-only-set.json';
 const set = JSON.parse(readFileSync(FILE, 'utf8')) as { title: string; exercises: { id: string; title: string; starter: ShaderPair; solution: ShaderPair; mistakes: { id: string; message: string; code: ShaderPair }[] }[] };
 const TIMEOUT = { timeout: 60_000 };
+const graded = (page: Page, id: string) => gradedWithin(page, id, TIMEOUT.timeout);
 
-async function graded(page: Page, id: string): Promise<string> {
-  const handle = await page.waitForFunction((x) => {
-    const g = document.body.dataset.graded;
-    return g && g.startsWith(`${x}:`) ? g : false;
-  }, id, TIMEOUT);
-  return String(await handle.jsonValue()).split(':')[1];
-}
 
+/** The old verdict's signal cleared, then the code typed. */
 async function typeCode(page: Page, code: ShaderPair): Promise<void> {
   await page.evaluate(() => delete document.body.dataset.graded);
-  for (const stage of ['vertex', 'fragment'] as const) await page.locator(`.ex-editor-${stage} .cm-content`).fill(code[stage]);
+  await typeInto(page, code);
 }
 
 type Lab = Awaited<ReturnType<typeof openLab>>;

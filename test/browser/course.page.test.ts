@@ -8,6 +8,7 @@ import type { ShaderPair } from '../../src/course/format';
 import { REPO_ROOT } from '../../tools/browser/server';
 import { openLab } from './harness/page';
 import { encodeShare } from '../../src/lab/pages/exercises/shareLink';
+import { go, graded as gradedWithin, typeCode } from './exercisesPage';
 
 // The Exercises page with teachers' sets: loaded from ?set=<url>, from the file input and by
 // drag and drop; refused in words that name the field (the built-in exercises keep working);
@@ -15,28 +16,13 @@ import { encodeShare } from '../../src/lab/pages/exercises/shareLink';
 // results exported. Waits on the page's own signal (dataset.graded), never on a fixed time.
 
 const SLOW = { timeout: 150_000 };
+const graded = (page: Page, id: string) => gradedWithin(page, id, SLOW.timeout);
 type Lab = Awaited<ReturnType<typeof openLab>>;
 
 const guide = readFileSync(join(REPO_ROOT, 'docs/teachers-guide.md'), 'utf8');
 const DOCS_SET = [...guide.matchAll(/```json\n([\s\S]*?)```/g)].map((m) => m[1]).find((b) => b.includes('"format"') && b.includes('"views"'))!;
 const docsSet = JSON.parse(DOCS_SET) as { title: string; exercises: { id: string; title: string; starter: ShaderPair; solution: ShaderPair; mistakes: { message: string; code: ShaderPair }[] }[] };
 
-async function graded(page: Page, id: string): Promise<string> {
-  const handle = await page.waitForFunction((x) => {
-    const g = document.body.dataset.graded;
-    return g && g.startsWith(`${x}:`) ? g : false;
-  }, id, SLOW);
-  return String(await handle.jsonValue()).split(':')[1];
-}
-async function go(page: Page, hash: string): Promise<void> {
-  await page.evaluate((h) => {
-    delete document.body.dataset.graded;
-    location.hash = h;
-  }, hash);
-}
-async function typeCode(page: Page, code: ShaderPair): Promise<void> {
-  for (const stage of ['vertex', 'fragment'] as const) await page.locator(`.ex-editor-${stage} .cm-content`).fill(code[stage]);
-}
 const text = (page: Page, sel: string) => page.locator(sel).innerText();
 
 /** Serves `body` at every URL ending in `name` (a teacher's server). */

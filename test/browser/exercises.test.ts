@@ -4,6 +4,7 @@ import { openLab } from './harness/page';
 import { BUILT_IN } from '../../src/course/sets';
 import { encodeShare, SHARE_MAX_LENGTH } from '../../src/lab/pages/exercises/shareLink';
 import type { ShaderPair } from '../../src/course/format';
+import { go, graded as gradedWithin, typeCode } from './exercisesPage';
 
 const EXERCISES = BUILT_IN.exercises;
 
@@ -14,32 +15,16 @@ const EXERCISES = BUILT_IN.exercises;
 // (cleared whenever the code changes), never on a fixed time.
 
 const SLOW = { timeout: 150_000 };
+const graded = (page: Page, id: string) => gradedWithin(page, id, SLOW.timeout);
 
 type Lab = Awaited<ReturnType<typeof openLab>>;
 /** The reference solution against the library's material: its worst pixel, in /255, in any view (measured: see the report). */
 const SOLUTION_MAX = 2;
 
-async function graded(page: Page, id: string): Promise<string> {
-  const handle = await page.waitForFunction((x) => {
-    const g = document.body.dataset.graded;
-    return g && g.startsWith(`${x}:`) ? g : false;
-  }, id, SLOW);
-  return String(await handle.jsonValue()).split(':')[1];
-}
 
-/** A route of the lab (the shell remounts the page); the old verdict's signal goes first. */
-async function go(page: Page, hash: string): Promise<void> {
-  await page.evaluate((h) => {
-    delete document.body.dataset.graded;
-    location.hash = h;
-  }, hash);
-}
 
 const editorText = async (page: Page, stage: keyof ShaderPair) => (await page.locator(`.ex-editor-${stage} .cm-line`).allTextContents()).join('\n');
 
-async function typeCode(page: Page, code: ShaderPair): Promise<void> {
-  for (const stage of ['vertex', 'fragment'] as const) await page.locator(`.ex-editor-${stage} .cm-content`).fill(code[stage]);
-}
 
 const verdict = (page: Page) => page.locator('.ex-verdict').innerText();
 

@@ -7,6 +7,7 @@ import { PROGRESS_KEY } from '../../src/course/progress';
 import { CHECK_MARK, IN_FLIGHT_PREFIX } from '../../src/lab/pages/exercises/checker';
 import { inFlight } from '../../src/course/guard/inFlight';
 import type { ShaderPair } from '../../src/course/format';
+import { go, graded as gradedWithin } from './exercisesPage';
 
 // Shaders that loop too long, on the Exercises page, as they arrive: typed by a student, from
 // a share link, from a saved draft, from a teacher's file. Each ends in words saying what was
@@ -19,6 +20,7 @@ const EX = BUILT_IN.exercises.find((e) => e.id === 'phong-specular')!;
 /** The longest the page may stop answering (issue 18: 1 s), and the longest to a verdict (20 s). */
 const MAX_GAP_MS = 1000;
 const MAX_VERDICT_MS = 20_000;
+const graded = (page: Page, id: string) => gradedWithin(page, id, MAX_VERDICT_MS);
 /**
  * The longest gap a correct shader's check gave in this run (the baseline test): its compile
  * is one task the page cannot split (SwiftShader has no KHR_parallel_shader_compile). On a
@@ -110,20 +112,7 @@ const monitor = (page: Page) =>
     return { gap: longest(gaps), checkGap: longest(gaps.filter(([, b]) => b > from)), task: Math.round(m.task) };
   }, CHECK_MARK);
 
-async function graded(page: Page, id: string): Promise<string> {
-  const handle = await page.waitForFunction((x) => {
-    const g = document.body.dataset.graded;
-    return g && g.startsWith(`${x}:`) ? g : false;
-  }, id, { timeout: MAX_VERDICT_MS });
-  return String(await handle.jsonValue()).split(':')[1];
-}
 
-async function go(page: Page, hash: string): Promise<void> {
-  await page.evaluate((h) => {
-    delete document.body.dataset.graded;
-    location.hash = h;
-  }, hash);
-}
 
 /** A new load of the lab at `hash` (a real reload, not a hash change: the page starts afresh from storage). */
 async function reload(page: Page, hash: string): Promise<void> {
@@ -182,16 +171,26 @@ describe('the Exercises page bounds the loops of what it grades', () => {
 
   it('from a share link: the loop is stopped and told, the page answering', async () => {
     const { page } = lab;
-    const encoded = await encodeShare({ exercise: EX.id, ...FORMS[0].code });
-    if (!encoded.ok) throw new Error(encoded.message);
-    await resetMonitor(page);
-    const t = Date.now();
-    await go(page, `#/exercises?ex=${EX.id}&code=${encoded.text}`);
-    expect(await graded(page, EX.id)).toBe('error');
-    const m = await monitor(page);
-    console.log(`guard [exercises, link] ${FORMS[0].name}: verdict in ${Date.now() - t} ms; longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the page's remount)`);
+    /** Opens a share link of `code`: its verdict, the time to it and the page's gaps meanwhile. */
+    const openLink = async (code: ShaderPair) => {
+      const encoded = await encodeShare({ exercise: EX.id, ...code });
+      if (!encoded.ok) throw new Error(encoded.message);
+      await resetMonitor(page);
+      const t = Date.now();
+      await go(page, `#/exercises?ex=${EX.id}&code=${encoded.text}`);
+      const status = await graded(page, EX.id);
+      return { status, ms: Date.now() - t, ...(await monitor(page)) };
+    };
+    // a link remounts the page, whose first check compiles in a new context: a link to the
+    // solution is the baseline for this case, as the typed solution is for the typed ones
+    const correct = await openLink(EX.solution);
+    expect(correct.status).toBe('pass');
+    const m = await openLink(FORMS[0].code);
+    const bound = Math.max(gapBound(), 2 * correct.checkGap);
+    console.log(`guard [exercises, link] ${FORMS[0].name}: verdict in ${m.ms} ms; longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the page's remount); a link to the solution ${correct.checkGap} ms; bound ${bound} ms`);
+    expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
-    expect(m.checkGap).toBeLessThan(gapBound());
+    expect(m.checkGap).toBeLessThan(bound);
   });
 
   it('from a saved draft, on load: the loop is stopped and told, the page answering', async () => {

@@ -4,34 +4,18 @@
 // '__proto__' included) and loads it with MaterialLoader. The load must give a material whose
 // own toJSON round-trips, or an OptionError naming the tampered field. Never a TypeError from
 // inside, and Object.prototype stays as it was.
-import { MaterialLoader } from 'three';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { PatternMaterial } from '../../src/materials/PatternMaterial';
-import { PatternGroundTruthMaterial } from '../../src/materials/pattern/PatternGroundTruthMaterial';
-import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
-import { TextureMaterial } from '../../src/materials/TextureMaterial';
-import type { ParamSpec, Schema } from '../../src/params/schema';
-import type { Kind } from '../../src/params/threeParameters';
-import { drawForKind, drawForSpec, expectOutcome, expectRoundTrip, HOSTILE, loadJSON, prototypeSnapshot, Rng, setOwn, TEXTURES, UNKNOWN_KEYS, validObject, type Drawn } from './fuzz.kit';
+import { describe, expect, it } from 'vitest';
+import type { ParamSpec } from '../../src/params/schema';
+import { drawForKind, drawForSpec, expectOutcome, expectRoundTrip, fuzzFileSetup, FUZZED_CLASSES, HOSTILE, loadJSON, Rng, setOwn, TEXTURES, UNKNOWN_KEYS, validObject, type Drawn, type FuzzedMaterial } from './fuzz.kit';
 
-type Material = PhongModelMaterial & { schema: Schema; threeParameters: Record<string, Kind> };
-const CLASSES = [
-  ['PhongModelMaterial', PhongModelMaterial],
-  ['PatternMaterial', PatternMaterial],
-  ['TextureMaterial', TextureMaterial],
-  ['PatternGroundTruthMaterial', PatternGroundTruthMaterial],
-] as unknown as [string, new (o?: unknown) => Material][];
+type Material = FuzzedMaterial;
+const CLASSES = FUZZED_CLASSES;
 
 const SEED = 0x15011;
 const CASES = 150;
 const JSON_KINDS = ['number', 'numberOrNull', 'boolean', 'string', 'stringOrNull', 'constant'];
 
-let before = '';
-beforeAll(() => {
-  before = prototypeSnapshot();
-  for (const [type, cls] of CLASSES) MaterialLoader.registerMaterial(type, cls);
-});
-afterAll(() => expect(prototypeSnapshot()).toBe(before));
+fuzzFileSetup();
 
 /**
  * A value for an option's JSON field, and whether loading must take it. The JSON forms are what

@@ -3,12 +3,36 @@
 // The expectations are the test's own reading of each option's declared type and range (the
 // schemas are data); nothing here calls the validation it judges.
 import { Color, MaterialLoader, Texture, Vector3 } from 'three';
-import { expect } from 'vitest';
+import { afterAll, beforeAll, expect } from 'vitest';
+import { PatternMaterial } from '../../src/materials/PatternMaterial';
+import { PatternGroundTruthMaterial } from '../../src/materials/pattern/PatternGroundTruthMaterial';
+import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
+import { TextureMaterial } from '../../src/materials/TextureMaterial';
 import { OptionError, type ParamSpec, type Schema } from '../../src/params/schema';
 import type { Kind } from '../../src/params/threeParameters';
 import { mulberry32 } from '../shared/random';
 
 export { mulberry32 };
+
+/** A fuzzed material: its schema and three's parameters are what the cases are drawn from. */
+export type FuzzedMaterial = PhongModelMaterial & { schema: Schema; threeParameters: Record<string, Kind> };
+/** Every material class, by the type name MaterialLoader knows it by. */
+export const FUZZED_CLASSES = [
+  ['PhongModelMaterial', PhongModelMaterial],
+  ['PatternMaterial', PatternMaterial],
+  ['TextureMaterial', TextureMaterial],
+  ['PatternGroundTruthMaterial', PatternGroundTruthMaterial],
+] as unknown as [string, new (o?: unknown) => FuzzedMaterial][];
+
+/** For the whole file: the classes registered with MaterialLoader, and Object.prototype as it was at the start when it ends. */
+export function fuzzFileSetup(): void {
+  let before = '';
+  beforeAll(() => {
+    before = prototypeSnapshot();
+    for (const [type, cls] of FUZZED_CLASSES) MaterialLoader.registerMaterial(type, cls);
+  });
+  afterAll(() => expect(prototypeSnapshot()).toBe(before));
+}
 
 
 export class Rng {

@@ -4,23 +4,11 @@
 // material must be made, and its toJSON must round-trip, or an OptionError must name a bad
 // entry. Never a TypeError or RangeError from inside, and Object.prototype stays as it was.
 // A failing case prints its class, seed and index: rerun with the same seed to replay it.
-import { MaterialLoader } from 'three';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { PatternMaterial } from '../../src/materials/PatternMaterial';
-import { PatternGroundTruthMaterial } from '../../src/materials/pattern/PatternGroundTruthMaterial';
-import { PhongModelMaterial } from '../../src/materials/PhongModelMaterial';
-import { TextureMaterial } from '../../src/materials/TextureMaterial';
-import type { Schema } from '../../src/params/schema';
-import type { Kind } from '../../src/params/threeParameters';
-import { drawForKind, drawForSpec, expectOutcome, expectRoundTrip, jsonText, prototypeSnapshot, Rng, setOwn, UNKNOWN_KEYS, type Drawn } from './fuzz.kit';
+import { describe, expect, it } from 'vitest';
+import { drawForKind, drawForSpec, expectOutcome, expectRoundTrip, fuzzFileSetup, FUZZED_CLASSES, jsonText, Rng, setOwn, UNKNOWN_KEYS, type Drawn, type FuzzedMaterial } from './fuzz.kit';
 
-type Material = PhongModelMaterial & { schema: Schema; threeParameters: Record<string, Kind> };
-const CLASSES = [
-  ['PhongModelMaterial', PhongModelMaterial],
-  ['PatternMaterial', PatternMaterial],
-  ['TextureMaterial', TextureMaterial],
-  ['PatternGroundTruthMaterial', PatternGroundTruthMaterial],
-] as unknown as [string, new (o?: unknown) => Material][];
+type Material = FuzzedMaterial;
+const CLASSES = FUZZED_CLASSES;
 
 // three's parameters whose values the kit knows how to judge (plain values, colours, textures)
 const FUZZED_KINDS = ['number', 'numberOrNull', 'boolean', 'string', 'stringOrNull', 'color', 'texture', 'constant'];
@@ -30,12 +18,7 @@ const OPTION_CASES = 200;
 const SETTER_CASES = 200;
 const SETTER_SEED = 0x5e77e7;
 
-let before = '';
-beforeAll(() => {
-  before = prototypeSnapshot();
-  for (const [type, cls] of CLASSES) MaterialLoader.registerMaterial(type, cls);
-});
-afterAll(() => expect(prototypeSnapshot()).toBe(before));
+fuzzFileSetup();
 
 /** One options object, and the keys a correct validation must refuse (empty: it must be taken). */
 function drawOptions(rng: Rng, m: Material): { options: Record<string, unknown>; bad: string[] } {

@@ -3,20 +3,16 @@
 // GLTFLoader + DRACOLoader, the decoder served from three's own package. Nothing comes from
 // the network. Called from test/browser/convert.models.test.ts.
 import {
-  AmbientLight, Box3, Color, CubeReflectionMapping, CubeTexture, DataTexture, DirectionalLight, Group, LinearFilter,
-  MeshPhongMaterial, PerspectiveCamera, RepeatWrapping, RGBAFormat, Scene, Sphere, SRGBColorSpace, TextureLoader,
-  UnsignedByteType, Vector3, type Material, type Mesh, type MeshStandardMaterial, type Object3D, type Texture,
-  type WebGLRenderer,
+  Color, CubeTexture, Group, MeshPhongMaterial, PerspectiveCamera, RepeatWrapping, Scene, TextureLoader, type Material, type Mesh, type MeshStandardMaterial, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
-import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
-import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
+import type { GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { phongParametersOf } from '../../../../src/materials/convert/phongParameters';
 import { convertToPhongModel, toPhongModel } from '../../../../src/materials/convert/toPhongModel';
 import type { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
+import { cubeSky, framedModel, modelGltf } from '../../../../tools/page/models';
 
 /** The test Vite server serves the repository root: three's Draco decoder, from node_modules. */
-const DRACO_PATH = '/node_modules/three/examples/jsm/libs/draco/';
 
 /**
  * The package's three models (all it ships), as glTF has them:
@@ -27,47 +23,18 @@ const DRACO_PATH = '/node_modules/three/examples/jsm/libs/draco/';
  * - pmndrsDressed: pmndrs with a normal map of the same package (@pmndrs/assets/normals,
  *   tiled 2×2), emissive colour with its map (the model's own texture) and alphaTest.
  */
-const GLBS: Record<string, () => Promise<{ default: string }>> = {
-  pmndrs: () => import('@pmndrs/assets/models/pmndrs.glb.js'),
-  bunny: () => import('@pmndrs/assets/models/bunny.glb.js'),
-  suzi: () => import('@pmndrs/assets/models/suzi.glb.js'),
-};
 export const CONVERT_MODELS = ['pmndrs', 'bunny', 'suzi', 'pmndrsDressed'] as const;
 
 /** The clear colour: no lit grey or textured-grey surface under white light can be exactly this. */
 const BACKGROUND = new Color(1, 0, 1);
 const BACKGROUND_RGB: [number, number, number] = [255, 0, 255];
 
-let loader: GLTFLoader | null = null;
-const gltfs = new Map<string, Promise<GLTF>>();
 let dressed: Promise<Map<Material, Material>> | null = null;
 
-function gltfLoader(): GLTFLoader {
-  if (!loader) {
-    const draco = new DRACOLoader();
-    draco.setDecoderPath(DRACO_PATH);
-    loader = new GLTFLoader().setDRACOLoader(draco);
-  }
-  return loader;
-}
-
-function dataUriBuffer(uri: string): ArrayBuffer {
-  const binary = atob(uri.slice(uri.indexOf(',') + 1));
-  const bytes = new Uint8Array(binary.length);
-  for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-  return bytes.buffer;
-}
-
-/** Decoded once per page; parseAsync resolves once the textures are loaded too. */
+/** Decoded once per page (tools/page/models.ts); a name it does not know is said with this page's list. */
 function gltfOf(name: string): Promise<GLTF> {
-  let p = gltfs.get(name);
-  if (!p) {
-    const load = GLBS[name];
-    if (!load) throw new Error(`no model "${name}"; models: ${CONVERT_MODELS.join(', ')}`);
-    p = load().then((m) => gltfLoader().parseAsync(dataUriBuffer(m.default), ''));
-    gltfs.set(name, p);
-  }
-  return p;
+  if (!CONVERT_MODELS.includes(name as never)) throw new Error(`no model "${name}"; models: ${CONVERT_MODELS.join(', ')}`);
+  return modelGltf(name);
 }
 
 function meshesOf(root: Object3D): Mesh[] {
@@ -221,22 +188,7 @@ export async function convertModelsStructure() {
 
 /** A fixed view framing the model's bounding box: camera, one directional and one ambient light. */
 function framedScene(root: Object3D): { scene: Scene; camera: PerspectiveCamera } {
-  const scene = new Scene();
-  scene.background = BACKGROUND;
-  scene.add(root);
-  root.updateMatrixWorld(true);
-  const sphere = new Box3().setFromObject(root).getBoundingSphere(new Sphere());
-  const fov = 35;
-  const distance = (sphere.radius / Math.sin(((fov / 2) * Math.PI) / 180)) * 1.05;
-  const camera = new PerspectiveCamera(fov, 1, Math.max(distance - 2 * sphere.radius, distance * 0.01), distance + 2 * sphere.radius);
-  camera.position.copy(sphere.center).addScaledVector(new Vector3(0.45, 0.35, 1).normalize(), distance);
-  camera.lookAt(sphere.center);
-  camera.updateMatrixWorld(true);
-  const sun = new DirectionalLight(0xffffff, 2.5);
-  sun.position.copy(sphere.center).addScaledVector(new Vector3(1.2, 1.6, 1.4), sphere.radius * 3);
-  sun.target.position.copy(sphere.center);
-  scene.add(sun, sun.target, new AmbientLight(0xffffff, 0.35));
-  return { scene, camera };
+  return framedModel(root, BACKGROUND, (distance, radius) => Math.max(distance - 2 * radius, distance * 0.01));
 }
 
 /** Shader errors (renderer.debug.onShaderError), programs three marked not runnable, and gl.getError, around some renders. */
@@ -340,32 +292,7 @@ function skyColour(x: number, y: number, z: number): [number, number, number] {
  * envMap three's renderer turns into a cube for its own materials only).
  */
 function skyTexture(): CubeTexture {
-  const size = 32;
-  // Face order px, nx, py, ny, pz, nz; (a, b) in [−1, 1] across the face.
-  const faces: ((a: number, b: number) => [number, number, number])[] = [
-    (a, b) => [1, -b, -a], (a, b) => [-1, -b, a], (a, b) => [a, 1, b], (a, b) => [a, -1, -b], (a, b) => [a, -b, 1], (a, b) => [-a, -b, -1],
-  ];
-  const images = faces.map((direction) => {
-    const data = new Uint8Array(size * size * 4);
-    for (let y = 0; y < size; y++) {
-      for (let x = 0; x < size; x++) {
-        const [dx, dy, dz] = direction(((x + 0.5) / size) * 2 - 1, ((y + 0.5) / size) * 2 - 1);
-        data.set([...skyColour(dx, dy, dz), 255], (y * size + x) * 4);
-      }
-    }
-    const face = new DataTexture(data, size, size, RGBAFormat, UnsignedByteType);
-    face.needsUpdate = true;
-    return face;
-  });
-  const texture = new CubeTexture(images as never, CubeReflectionMapping);
-  texture.format = RGBAFormat;
-  texture.type = UnsignedByteType;
-  texture.colorSpace = SRGBColorSpace;
-  texture.magFilter = texture.minFilter = LinearFilter;
-  texture.generateMipmaps = false;
-  texture.name = 'sky (made in the page)';
-  texture.needsUpdate = true;
-  return texture;
+  return cubeSky(32, skyColour);
 }
 
 /**

@@ -2,50 +2,23 @@
 // the same three scene converted by convertToPhongModel and drawn by WebGLRenderer, and converted
 // by convertToPhongModelNode and drawn by WebGPURenderer on a backend. Scenes: four spheres
 // (MeshStandardMaterial plastic and metal, MeshPhongMaterial with a map, MeshLambertMaterial) and
-// the Draco models of @pmndrs/assets, loaded here by three's GLTFLoader + DRACOLoader (as
-// test/browser/page/scenes/convertModels.ts does; nothing from the network).
+// the Draco models of @pmndrs/assets (tools/page/models.ts, as the WebGL converter's tests load
+// them; nothing from the network).
 // Called from test/browser/webgpu.convert.test.ts.
 import {
-  AmbientLight, Box3, Color, CubeReflectionMapping, CubeTexture, DataTexture, DirectionalLight, LinearFilter, RGBAFormat, SRGBColorSpace, UnsignedByteType, Group, Mesh, MeshLambertMaterial, MeshNormalMaterial, MeshPhongMaterial,
-  MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, Sphere, SphereGeometry, Vector3, type Material, type Object3D,
+  Color, CubeTexture, Group, Mesh, MeshLambertMaterial, MeshNormalMaterial, MeshPhongMaterial, MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, Vector3, type Material, type Object3D,
 } from 'three';
-import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
-import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { convertToPhongModel } from '../../../../src/materials/convert/toPhongModel';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { convertToPhongModelNode } from '../../../../src/webgpu/convertToPhongModelNode';
 import { makeTexture } from '../../../../tools/page/lightingScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
+import { cubeSky, framedModel, modelGltf } from '../../../../tools/page/models';
 import { gpuRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';
 
 const SIZE = 192;
 const BACKGROUND = new Color(1, 0, 1);
-const DRACO_PATH = '/node_modules/three/examples/jsm/libs/draco/';
-const GLBS: Record<string, () => Promise<{ default: string }>> = {
-  pmndrs: () => import('@pmndrs/assets/models/pmndrs.glb.js'),
-  bunny: () => import('@pmndrs/assets/models/bunny.glb.js'),
-  suzi: () => import('@pmndrs/assets/models/suzi.glb.js'),
-};
-const gltfs = new Map<string, Promise<GLTF>>();
-
-function gltfOf(name: string): Promise<GLTF> {
-  let p = gltfs.get(name);
-  if (!p) {
-    const load = GLBS[name];
-    if (!load) throw new Error(`no model "${name}"; models: ${Object.keys(GLBS).join(', ')}`);
-    const draco = new DRACOLoader().setDecoderPath(DRACO_PATH);
-    const loader = new GLTFLoader().setDRACOLoader(draco);
-    p = load().then((m) => {
-      const binary = atob(m.default.slice(m.default.indexOf(',') + 1));
-      const bytes = Uint8Array.from(binary, (c) => c.charCodeAt(0));
-      return loader.parseAsync(bytes.buffer, '');
-    });
-    gltfs.set(name, p);
-  }
-  return p;
-}
-
 /** The four spheres, each source material made fresh (textures too) so that each renderer converts its own. */
 function spheres(): Object3D {
   const map = makeTexture();
@@ -69,7 +42,7 @@ function spheres(): Object3D {
 
 async function rootOf(name: string): Promise<Object3D> {
   if (name === 'spheres') return spheres();
-  return (await gltfOf(name.replace(/Sky$/, ''))).scene.clone();
+  return (await modelGltf(name.replace(/Sky$/, ''))).scene.clone();
 }
 
 /**
@@ -77,33 +50,11 @@ async function rootOf(name: string): Promise<Object3D> {
  * towards +x. What a metal under scene.environment reflects once converted (standardEnv).
  */
 function skyTexture(): CubeTexture {
-  const size = 16;
-  // Face order px, nx, py, ny, pz, nz; (a, b) in [−1, 1] across the face.
-  const faces: ((a: number, b: number) => [number, number, number])[] = [
-    (a, b) => [1, -b, -a], (a, b) => [-1, -b, a], (a, b) => [a, 1, b], (a, b) => [a, -1, -b], (a, b) => [a, -b, 1], (a, b) => [-a, -b, -1],
-  ];
-  const images = faces.map((direction) => {
-    const data = new Uint8Array(size * size * 4);
-    for (let y = 0; y < size; y++) {
-      for (let x = 0; x < size; x++) {
-        const [dx, dy, dz] = direction(((x + 0.5) / size) * 2 - 1, ((y + 0.5) / size) * 2 - 1);
-        const up = dy / Math.hypot(dx, dy, dz);
-        const glow = Math.max(0, dx / Math.hypot(dx, dy, dz)) ** 6 * 120;
-        data.set(up <= 0 ? [40, 34, 28, 255] : [Math.min(255, 90 + 120 * up + glow), Math.min(255, 140 + 80 * up + glow), 235, 255], (y * size + x) * 4);
-      }
-    }
-    const face = new DataTexture(data, size, size, RGBAFormat, UnsignedByteType);
-    face.needsUpdate = true;
-    return face;
+  return cubeSky(16, (dx, dy, dz) => {
+    const up = dy / Math.hypot(dx, dy, dz);
+    const glow = Math.max(0, dx / Math.hypot(dx, dy, dz)) ** 6 * 120;
+    return up <= 0 ? [40, 34, 28] : [Math.min(255, 90 + 120 * up + glow), Math.min(255, 140 + 80 * up + glow), 235];
   });
-  const texture = new CubeTexture(images as never, CubeReflectionMapping);
-  texture.format = RGBAFormat;
-  texture.type = UnsignedByteType;
-  texture.colorSpace = SRGBColorSpace;
-  texture.magFilter = texture.minFilter = LinearFilter;
-  texture.generateMipmaps = false;
-  texture.needsUpdate = true;
-  return texture;
 }
 
 /** A scene named '…Sky' lies under scene.environment = skyTexture() at intensity 0.8. */
@@ -121,23 +72,10 @@ function reflections(root: Object3D, scene: Scene): boolean[] {
 
 /** A fixed view framing the root, a sun, a point light and an ambient light. */
 function framed(root: Object3D): { scene: Scene; camera: PerspectiveCamera } {
-  const scene = new Scene();
-  scene.background = BACKGROUND;
-  scene.add(root);
-  root.updateMatrixWorld(true);
-  const sphere = new Box3().setFromObject(root).getBoundingSphere(new Sphere());
-  const fov = 35;
-  const distance = (sphere.radius / Math.sin(((fov / 2) * Math.PI) / 180)) * 1.05;
-  const camera = new PerspectiveCamera(fov, 1, distance * 0.05, distance + 2 * sphere.radius);
-  camera.position.copy(sphere.center).addScaledVector(new Vector3(0.45, 0.35, 1).normalize(), distance);
-  camera.lookAt(sphere.center);
-  camera.updateMatrixWorld(true);
-  const sun = new DirectionalLight(0xffffff, 2.5);
-  sun.position.copy(sphere.center).addScaledVector(new Vector3(1.2, 1.6, 1.4), sphere.radius * 3);
-  sun.target.position.copy(sphere.center);
+  const { scene, camera, sphere } = framedModel(root, BACKGROUND, (distance) => distance * 0.05);
   const point = new PointLight(0x88aaff, 4, 0, 2);
   point.position.copy(sphere.center).addScaledVector(new Vector3(-1.5, 0.4, 1), sphere.radius * 1.5);
-  scene.add(sun, sun.target, point, new AmbientLight(0xffffff, 0.35));
+  scene.add(point);
   return { scene, camera };
 }
 
