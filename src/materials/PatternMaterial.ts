@@ -1,6 +1,8 @@
 import { Color } from 'three';
 import { PATTERN_SCHEMA } from '../params/pattern';
 import type { ParamValue } from '../params/schema';
+import { registerChunks } from './glslChunks';
+import { AA_SOURCES, PATTERN_SOURCES } from './glslSources';
 import { LitMaterial } from './lighting/LitMaterial';
 import { SURFACE_COLOR_MAP } from './lighting/litShaders';
 import type { OptionsOf, ValuesOf } from '../params/types';
@@ -32,6 +34,7 @@ export class PatternMaterial extends LitMaterial<PatternOptions> {
   constructor(options: PatternOptions | null = {}) {
     super('PatternMaterial', PATTERN_SCHEMA, options ?? {});
     Object.defineProperty(this, 'isPatternMaterial', { value: true });
+    registerChunks(AA_SOURCES, PATTERN_SOURCES); // the surface includes the pattern chunks, which include the AA ones
   }
 
   protected surface() {

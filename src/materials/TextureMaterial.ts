@@ -1,6 +1,8 @@
 import { Matrix3, type Texture } from 'three';
 import { TEXTURE_SCHEMA } from '../params/texture';
 import type { ParamValue } from '../params/schema';
+import { registerChunks } from './glslChunks';
+import { TEXTURE_SOURCES } from './glslSources';
 import { LitMaterial } from './lighting/LitMaterial';
 import type { OptionsOf, ValuesOf } from '../params/types';
 import { SampledMap } from './texture/SampledMap';
@@ -53,6 +55,7 @@ export class TextureMaterial extends LitMaterial<TextureMaterialOptions> {
   constructor(options: TextureMaterialOptions | null = {}) {
     super('TextureMaterial', TEXTURE_SCHEMA, options ?? {});
     Object.defineProperty(this, 'isTextureMaterial', { value: true });
+    registerChunks(TEXTURE_SOURCES); // the surface and displacement include the texture chunks
     // three's shadow pass displaces with the material's displacementMap, displacementScale and
     // displacementBias (WebGLShadowMap's depth material copies them): without a bias of ours it
     // would read undefined; 0 is what our height map adds (height × scale along the normal).

@@ -22,13 +22,28 @@ let registered = false;
 
 /**
  * Registers every library chunk in three's ShaderChunk, so that `#include <sl_…>` resolves
- * in any ShaderMaterial. Idempotent; the materials call it from their constructors, and a
- * shader of your own calls it once before it is compiled.
+ * in any ShaderMaterial. Idempotent; a shader of your own calls it once before it is compiled.
  */
 export function registerShadingLabChunks(): void {
   if (registered) return;
   registered = true;
   Object.assign(ShaderChunk, shadingLabChunks());
+}
+
+const registeredAreas = new WeakSet<object>();
+
+/**
+ * Registers the chunks of the named folders only (glslSources' …_SOURCES tables), as
+ * registerShadingLabChunks does for all: each material registers what its shaders include,
+ * so a bundle of one material holds the GLSL of its own folders and no other. A folder's
+ * includes stay within it and the folders it is registered with (test/unit/glslLibrary.test.ts).
+ */
+export function registerChunks(...areas: Readonly<Record<string, string>>[]): void {
+  for (const sources of areas) {
+    if (registered || registeredAreas.has(sources)) continue;
+    registeredAreas.add(sources);
+    for (const [file, source] of Object.entries(sources)) (ShaderChunk as Record<string, string>)[`sl_${file}`] = source;
+  }
 }
 
 // three's include syntax (WebGLProgram's includePattern), for our chunks only.

@@ -2,7 +2,8 @@ import { Color, DoubleSide, VSMShadowMap, BasicShadowMap, type Camera, type Obje
 import type { ParamValue, Schema } from '../../params/schema';
 import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { registerShadingLabChunks } from '../glslChunks';
+import { registerChunks } from '../glslChunks';
+import { LIGHTING_SOURCES } from '../glslSources';
 import type { LoopOptions } from './lightFeatures';
 import { LightPrograms } from './lightPrograms';
 import { MATERIAL_LIGHT_UNIFORMS, type FixedLight, type LightPack } from './lightPack';
@@ -49,7 +50,7 @@ export abstract class LitMaterial<Options extends object = object> extends Schem
   protected constructor(owner: string, schema: Schema, options: object, threeParameters = MATERIAL_PARAMETERS) {
     super(owner, schema, options, threeParameters);
     Object.defineProperty(this, 'isLitMaterial', { value: true });
-    registerShadingLabChunks(); // the shaders include the library's chunks (#include <sl_…>)
+    registerChunks(LIGHTING_SOURCES); // the shaders include the lighting chunks (#include <sl_…>); a surface registers its own
   }
 
   /** The subclass's surface colour code and its uniforms. */

@@ -3,7 +3,8 @@ import { Color, Matrix4, Vector2, Vector4, type BufferGeometry, type Camera, typ
 import { GROUND_TRUTH_SCHEMA } from '../../params/pattern';
 import type { ParamValue } from '../../params/schema';
 import { SchemaMaterial } from '../SchemaMaterial';
-import { registerShadingLabChunks } from '../glslChunks';
+import { registerChunks } from '../glslChunks';
+import { AA_SOURCES, PATTERN_SOURCES } from '../glslSources';
 import { PATTERNS, patternDefine, patternSelection, POINT_VARIANT } from './patternChunk';
 
 const VERTEX = /* glsl */ `
@@ -82,7 +83,7 @@ export class PatternGroundTruthMaterial extends SchemaMaterial<GroundTruthOption
   // null and undefined are no options, as three's materials take them.
   constructor(options: GroundTruthOptions | null = {}) {
     super('PatternGroundTruthMaterial', GROUND_TRUTH_SCHEMA, options ?? {});
-    registerShadingLabChunks(); // its shader includes the library's chunks
+    registerChunks(AA_SOURCES, PATTERN_SOURCES); // its shader includes the pattern and AA chunks
   }
 
   protected initShader(): void {
