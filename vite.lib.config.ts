@@ -1,4 +1,5 @@
 import { defineConfig } from 'vite';
+import { glslWithoutComments } from './tools/build/glslComments';
 
 // The library: ES modules, three left as a bare import for the user's bundler. One output
 // module per source module (preserveModules), so that with "sideEffects": false in
@@ -8,8 +9,9 @@ import { defineConfig } from 'vite';
 // of the GLSL), 'shading-lab/tsl' (dist/tsl.js, the GLSL library as TSL) and
 // 'shading-lab/webgpu' (dist/webgpu.js, node materials for WebGPURenderer); 'three/webgpu' and
 // 'three/tsl' stay bare imports like 'three'. Types: tsconfig.build.json, then
-// scripts/fixDeclarations.mjs.
+// scripts/fixDeclarations.mjs. The GLSL files ship without their comments (glslWithoutComments).
 export default defineConfig({
+  plugins: [glslWithoutComments()],
   build: {
     outDir: 'dist',
     emptyOutDir: true,
