@@ -195,7 +195,10 @@ async function main() {
     '',
   ].join('\n');
   mkdirSync(dirname(OUT), { recursive: true });
-  writeFileSync(OUT, md);
+  // A "## History" section written by hand (earlier figures and what changed them) is kept.
+  const previous = existsSync(OUT) ? readFileSync(OUT, 'utf8') : '';
+  const history = previous.indexOf('\n## History');
+  writeFileSync(OUT, history >= 0 ? `${md}${previous.slice(history + 1)}` : md);
   process.stdout.write(md);
   if (args.includes('--json')) process.stdout.write(`${JSON.stringify(rows.map(({ modules, ...r }) => r))}\n`);
   if (args.includes('--modules')) for (const r of rows) process.stdout.write(`${r.label}: ${r.modules.join(' ')}\n`);

@@ -3,7 +3,7 @@ import { cpSync, mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } f
 import { dirname, join, relative } from 'node:path';
 import ts from 'typescript';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { bundle, consumerDir } from '../../scripts/bundleSizes.mjs';
+import { bundle, consumerDir, familyViolations, measure, type Family } from '../../scripts/bundleSizes.mjs';
 import { PATTERN_SCHEMA } from '../../src/params/pattern';
 import { FIXED_LIGHT_SCHEMA, PHONG_MODEL_SCHEMA } from '../../src/params/lighting';
 import { TEXTURE_SCHEMA } from '../../src/params/texture';
@@ -150,6 +150,34 @@ describe('the published package', () => {
         expect(code, name).toContain(`"${name}"`); // its type name: the class is there
         for (const other of absent) expect(code, `${name} bundle`).not.toContain(`"${other}"`);
       }
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  }, 120_000);
+
+  it("holds only what a material reaches: no other folder's GLSL, and nothing of the other renderer's entry", async () => {
+    const dir = consumerDir('shading-lab-bundle-families-test');
+    try {
+      const cases: { name: string | null; from: string; family: Family; noGlsl: RegExp | null }[] = [
+        { name: 'PhongModelMaterial', from: 'shading-lab', family: 'webgl', noGlsl: /^glsl\/(aa|pattern|texture)\// },
+        { name: 'TextureMaterial', from: 'shading-lab', family: 'webgl', noGlsl: /^glsl\/(aa|pattern)\// },
+        { name: 'PatternMaterial', from: 'shading-lab', family: 'webgl', noGlsl: /^glsl\/texture\// },
+        { name: null, from: 'shading-lab', family: 'webgl', noGlsl: null },
+        { name: 'PhongModelNodeMaterial', from: 'shading-lab/webgpu', family: 'webgpu', noGlsl: null },
+        { name: null, from: 'shading-lab/webgpu', family: 'webgpu', noGlsl: null },
+        { name: null, from: 'shading-lab/tsl', family: 'webgpu', noGlsl: null },
+      ];
+      for (const c of cases) {
+        const m = await measure(c.name, dir, c.from);
+        const label = `${c.from} ${c.name ?? '*'}`;
+        expect(m.modules.length, label).toBeGreaterThan(0);
+        expect(familyViolations(c.family, m), label).toEqual([]);
+        const noGlsl = c.noGlsl;
+        if (noGlsl) expect(m.modules.filter((p) => noGlsl.test(p)), label).toEqual([]);
+      }
+      // …and the check can fail: the node entry's modules and import, judged as a WebGL bundle's
+      const webgpuModules = (await measure(null, dir, 'shading-lab/webgpu')).modules;
+      expect(familyViolations('webgl', { modules: webgpuModules, imports: ['three/webgpu'] }).length).toBeGreaterThan(0);
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

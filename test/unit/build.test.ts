@@ -31,6 +31,11 @@ describe('npm run build (library)', () => {
       expect(code).not.toMatch(/class WebGLRenderer/);
     }
     expect(readFileSync(join(outDir, 'materials', 'PhongModelMaterial.js'), 'utf8')).toMatch(/^import \{[^}]+\} from "three";/m);
+    // the GLSL files ship without their comments (tools/build/glslComments.ts), their code intact
+    const blinn: string = (await import(pathToFileURL(join(outDir, 'glsl', 'lighting', 'blinnSpecular.glsl.js')).href)).default;
+    expect(blinn).toMatch(/^#ifndef SL_FNC_BLINNSPECULAR$/m);
+    expect(blinn).toContain('float slBlinnSpecular(');
+    expect(blinn).not.toContain('//');
     // WebGL users pay nothing for the node entries: nothing 'shading-lab' imports reaches three/tsl or three/webgpu
     const reached = new Set<string>();
     const visit = (file: string): void => {
