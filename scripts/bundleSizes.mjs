@@ -170,7 +170,7 @@ async function main() {
     '# Bundle sizes',
     '',
     `What a user's bundle holds of shading-lab ${pkg.version} when it imports only the named export`,
-    "from `'shading-lab'` (three external, so three's own size is not counted). Bundled by",
+    "from the entry named (three external, so three's own size is not counted). Bundled by",
     `Vite ${viteVersion} (Rollup, minified by esbuild, target es2022); gzip level 9. three ${threeVersion}.`,
     '',
     `Made by \`npm run bench:size\` (scripts/bundleSizes.mjs) at ${commit}, Node ${process.version}.`,
@@ -198,7 +198,7 @@ async function main() {
   // A "## History" section written by hand (earlier figures and what changed them) is kept.
   const previous = existsSync(OUT) ? readFileSync(OUT, 'utf8') : '';
   const history = previous.indexOf('\n## History');
-  writeFileSync(OUT, history >= 0 ? `${md}${previous.slice(history + 1)}` : md);
+  writeFileSync(OUT, history >= 0 ? `${md}\n${previous.slice(history + 1)}` : md);
   process.stdout.write(md);
   if (args.includes('--json')) process.stdout.write(`${JSON.stringify(rows.map(({ modules, ...r }) => r))}\n`);
   if (args.includes('--modules')) for (const r of rows) process.stdout.write(`${r.label}: ${r.modules.join(' ')}\n`);
