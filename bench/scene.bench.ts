@@ -3,7 +3,7 @@
 // PhongModelMaterial({ brdf: 'three', ...P }), alternating blocks of frames in one run so drift
 // hits both alike. Per variant: GPU ms/frame (timer query where the context has one, else
 // render + gl.finish()) at 640×400, and JavaScript ms/frame (inside renderer.render, and the
-// main thread's CPU time) in a second pass on a 64×40 canvas: the same draws and the same
+// main thread's CPU time) in a second pass on a 64×40 canvas with 16² shadow maps: the same draws and the same
 // JavaScript, without a CPU rasteriser drawing each variant's pixels on the same cores
 // meanwhile. Writes bench/results/scene.md and scene.json.
 import type { BenchContext, BenchPage } from './lib/context';
@@ -15,8 +15,9 @@ import type { GlCalls, ImageDifference, ProgramCounts, SceneBenchSetup, SceneFra
 
 const WIDTH = 640;
 const HEIGHT = 400;
-/** The canvas of the JavaScript pass: the same aspect (the camera is kept), a hundredth of the pixels. */
+/** The canvas of the JavaScript pass: the same aspect (the camera is kept), a hundredth of the pixels; its shadow maps 16² texels. */
 const JS_SIZE = { width: 64, height: 40 };
+const JS_SHADOW_MAP_SIZE = 16;
 /** Rounds of A B (three, ours); each a block of FRAMES timed frames after BLOCK_WARMUP untimed ones. */
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 10);
 const FRAMES = 5;
@@ -51,13 +52,13 @@ export default async function sceneBench(ctx: BenchContext): Promise<void> {
   const difference = samples.three && samples.ours ? await page.call<ImageDifference>('sceneBenchImageDifference').catch(() => null) : null;
   const glCalls: SceneRun['glCalls'] = {};
   for (const v of VARIANTS.filter((x) => !errors[x.key])) glCalls[v.key] = await page.call<GlCalls>('sceneBenchGlCalls', { variant: v.key }).catch(() => undefined);
-  await page.call('sceneBenchResize', JS_SIZE);
+  await page.call('sceneBenchResize', { ...JS_SIZE, shadowMapSize: JS_SHADOW_MAP_SIZE });
   const jsSamples = await rounds(page, cpu, errors, 'JavaScript', t0);
   await page.call('sceneBenchDispose');
   await page.close();
 
   const run: SceneRun = { setup, samples, jsSamples, glCalls, errors, programs, difference, variants: VARIANTS, webglRenderer: (await ctx.provenance()).webgl?.renderer ?? '' };
-  const config = { width: WIDTH, height: HEIGHT, jsSize: JS_SIZE, rounds: ROUNDS, framesPerBlock: FRAMES, blockWarmup: BLOCK_WARMUP, warmup: WARMUP, targets: TARGET };
+  const config = { width: WIDTH, height: HEIGHT, jsSize: JS_SIZE, jsShadowMapSize: JS_SHADOW_MAP_SIZE, rounds: ROUNDS, framesPerBlock: FRAMES, blockWarmup: BLOCK_WARMUP, warmup: WARMUP, targets: TARGET };
   const { markdown, figures } = sceneReport(run, config, (Date.now() - t0) / 1000);
   console.log(await writeBenchResults(ctx, 'scene', markdown, { config, setup, gpuTiming: setup.gpuTiming, errors, samples, jsSamples, glCalls, programs, imageDifference: difference, ...figures }));
   if (!samples.three) throw new Error(`scene bench: three's MeshPhongMaterial side did not run: ${errors.three ?? 'no samples'}`);

@@ -37,6 +37,8 @@ interface SceneConfig {
   width: number;
   height: number;
   jsSize: { width: number; height: number };
+  /** The JavaScript pass's shadow maps, texels a side. */
+  jsShadowMapSize: number;
   rounds: number;
   framesPerBlock: number;
   blockWarmup: number;
@@ -149,7 +151,7 @@ ${setup.meshes} meshes (spheres, boxes, torus knots on a ${setup.grid[0]}×${set
 Two passes, each ${config.warmup} untimed frames per variant, then ${config.rounds} rounds of three, ours (ABAB…), each a block of ${config.blockWarmup} untimed and ${config.framesPerBlock} timed frames. Each frame ends, outside the render, in gl.finish() and a 1-pixel readPixels — Chromium's WebGL finish() is only a flush and returns at once, the readPixels is what waits for the GPU — so no frame queues behind another.
 
 - **GPU pass**, ${config.width}×${config.height}: ${gpuNote}
-- **JavaScript pass**, the same scene, camera and draws on a ${config.jsSize.width}×${config.jsSize.height} canvas: performance.now() around renderer.render (median over frames; the target is judged on it), and the page's main-thread CPU time (Chrome DevTools' Performance.getMetrics ThreadTime around a block's timed frames, per frame). renderer.render does the same JavaScript at any canvas size; at ${config.width}×${config.height}${swiftShader ? ', where SwiftShader draws each frame on the same two cores (and their hyperthreads) while renderer.render is still issuing it,' : ''} the JavaScript time also holds the time the main thread waits for, or shares, a core with the rasteriser — which grows with the variant's GPU work, not its JavaScript. That figure is shown beside it, informational.
+- **JavaScript pass**, the same scene, camera and draws on a ${config.jsSize.width}×${config.jsSize.height} canvas, with ${config.jsShadowMapSize}² shadow maps (the size of a map is fragment work only: three draws the same casters into it): performance.now() around renderer.render (median over frames; the target is judged on it), and the page's main-thread CPU time (Chrome DevTools' Performance.getMetrics ThreadTime around a block's timed frames, per frame). renderer.render does the same JavaScript at any canvas size; at ${config.width}×${config.height}${swiftShader ? ', where SwiftShader draws each frame on the same two cores (and their hyperthreads) while renderer.render is still issuing it,' : ''} the JavaScript time also holds the time the main thread waits for, or shares, a core with the rasteriser — which grows with the variant's GPU work, not its JavaScript. That figure is shown beside it, informational.
 
 ${costTable(run, config, f, gpuLabel)}
 

@@ -421,11 +421,23 @@ export function sceneBenchImageDifference(): ImageDifference {
 }
 
 /**
- * Resizes the canvas, the camera kept as it is: the same draws, the same JavaScript work in
- * renderer.render, with less fragment work for the rasteriser (see scene.bench.ts).
+ * Resizes the canvas, the camera kept as it is, and with `shadowMapSize` every shadow map:
+ * the same draws, the same JavaScript work in renderer.render, with less fragment work for the
+ * rasteriser (see scene.bench.ts). A shadow map's size is fragment work only: three draws the
+ * same casters into it at any size.
  */
-export function sceneBenchResize(a: { width: number; height: number }): void {
-  must().renderer.setSize(a.width, a.height, false);
+export function sceneBenchResize(a: { width: number; height: number; shadowMapSize?: number }): void {
+  const s = must();
+  s.renderer.setSize(a.width, a.height, false);
+  if (a.shadowMapSize === undefined) return;
+  const size = a.shadowMapSize;
+  s.scene.traverse((o) => {
+    const light = o as DirectionalLight;
+    if (!light.isLight || !light.castShadow || !light.shadow) return;
+    light.shadow.mapSize.set(size, size);
+    light.shadow.map?.dispose();
+    light.shadow.map = null; // three makes it again at the new size
+  });
 }
 
 /** WebGL calls of one frame: how many in all, and by method. */
