@@ -4,7 +4,8 @@ import * as convertNode from './scenes/convertNode';
 import * as glslUnderWebGPU from './scenes/glslUnderWebGPU';
 import * as packedLighting from './scenes/packedLighting';
 import * as phongNode from './scenes/phongNode';
+import * as shadowFog from './scenes/shadowFog';
 import * as tslExample from './scenes/tslExample';
 import * as tslLighting from './scenes/tslLighting';
 
-registerScenes({ convertNode, glslUnderWebGPU, packedLighting, phongNode, tslExample, tslLighting });
+registerScenes({ convertNode, glslUnderWebGPU, packedLighting, phongNode, shadowFog, tslExample, tslLighting });

@@ -1,6 +1,6 @@
 // A textured plane at a grazing angle (the pattern tests' grazing view) drawn by WebGLRenderer with
 // TextureMaterial and by WebGPURenderer with TextureNodeMaterial, to the canvas (8-bit sRGB).
-import { Mesh, PerspectiveCamera, PlaneGeometry, RepeatWrapping, Scene, type Material } from 'three';
+import { Fog, Mesh, PerspectiveCamera, PlaneGeometry, RepeatWrapping, Scene, type Material } from 'three';
 import { hillsTexture } from '../../../../src/textures/heightMap';
 import { TextureMaterial, type TextureMaterialOptions } from '../../../../src/materials/TextureMaterial';
 import { TextureNodeMaterial } from '../../../../src/webgpu/TextureNodeMaterial';
@@ -17,6 +17,8 @@ export interface TexturePictureArgs {
   /** The map's repeats over the plane. */
   repeat: number;
   material: Omit<TextureMaterialOptions, 'map'>;
+  /** three's linear fog [colour, near, far], or none. */
+  fog?: [number, number, number];
 }
 
 function scene(args: TexturePictureArgs, make: (options: TextureMaterialOptions) => Material) {
@@ -24,6 +26,7 @@ function scene(args: TexturePictureArgs, make: (options: TextureMaterialOptions)
   map.wrapS = map.wrapT = RepeatWrapping;
   map.repeat.set(args.repeat, args.repeat);
   const s = patternBuildPlane(args);
+  if (args.fog) s.scene.fog = new Fog(...args.fog);
   const material = make({ ...args.material, map });
   s.mesh.material = material;
   const done = () => {
