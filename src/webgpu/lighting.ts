@@ -3,3 +3,4 @@ export { PhongModelNodeMaterial, type PhongModelOptions } from './PhongModelNode
 export { ClassicLightingModel, type ClassicModelOptions } from './ClassicLightingModel';
 export { PackedLighting } from './PackedLighting';
 export { PackedLightsNode, MAX_PACKED_LIGHTS } from './PackedLightsNode';
+export { webglShadowFilter } from './webglShadowFilter';

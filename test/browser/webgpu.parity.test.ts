@@ -47,10 +47,11 @@ interface Case {
   control?: { label: string; gl: [string, object] };
 }
 const phong = (spec: object): Case => ({ page: () => lights, gl: ['renderWebGLPhong', spec], node: ['renderNodePhong', { spec }] });
+// The lights' shadows filtered by webglShadowFilter (src/webgpu): WebGLRenderer's PCF taps.
 const shadowFog = (control: { label: string; spec: object }): Case => ({
   page: () => lights,
   gl: ['renderWebGLShadowFog', { spec: SHADOW_FOG, material: THREE_BRDF }],
-  node: ['renderNodeShadowFog', { spec: SHADOW_FOG, material: THREE_BRDF }],
+  node: ['renderNodeShadowFog', { spec: SHADOW_FOG, material: THREE_BRDF, filter: 'webgl' }],
   control: { label: control.label, gl: ['renderWebGLShadowFog', { spec: control.spec, material: THREE_BRDF }] },
 });
 const plane = (gl: string, node: string, args: object, fog: boolean): Case => ({
@@ -77,6 +78,20 @@ async function draw(page: HarnessPage, [scene, args]: [string, object], backend?
 }
 
 describe.each(BACKENDS)('one picture, both renderers: WebGPURenderer (%s backend) with the node classes against WebGLRenderer with the GLSL classes', (backend) => {
+  // three's own PCF filter node takes other taps than WebGLRenderer's chunks (webglShadowFilter.ts
+  // says how): only penumbra pixels differ, by up to 13/255 here (measured), the rest as above.
+  it("brdf 'three' under fog and shadows, three's own PCF filter node: only the penumbrae differ", async () => {
+    const args = { spec: SHADOW_FOG, material: THREE_BRDF };
+    const gl = await draw(lights, ['renderWebGLShadowFog', args]);
+    const node = await draw(lights, ['renderNodeShadowFog', { ...args, filter: 'three' }], backend);
+    const s = pixelStats(gl, node);
+    console.log(`FIGURE parity ${backend} shadows with three's PCF filter node: ${formatStats(s)}`);
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(2);
+    expect(s.p999, formatStats(s)).toBeLessThanOrEqual(4);
+    expect(s.mean, formatStats(s)).toBeLessThanOrEqual(0.1);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(16);
+  });
+
   it.each(Object.keys(CASES))('%s: p99 ≤ 2/255, max ≤ 8/255', async (name) => {
     const c = CASES[name];
     const gl = await draw(c.page(), c.gl);

@@ -10,17 +10,19 @@ export interface ShadowFogSpec {
   fog: [number, number, number] | null;
   /** Whether the lights cast shadows (false: the control picture). */
   shadows: boolean;
+  /** The PCF filter's radius in shadow-map texels (three's default 1). */
+  radius?: number;
 }
 
 export const SHADOW_FOG: ShadowFogSpec = { size: 192, fog: [0x8899aa, 4, 9], shadows: true };
 
 /** The lights' shadow settings: the same numbers reach three's WebGL chunks and its shadow nodes. */
-function castShadow(light: DirectionalLight | SpotLight, on: boolean): void {
-  light.castShadow = on;
+function castShadow(light: DirectionalLight | SpotLight, spec: ShadowFogSpec): void {
+  light.castShadow = spec.shadows;
   light.shadow.mapSize.set(512, 512);
   light.shadow.bias = -0.0015;
   light.shadow.normalBias = 0.01;
-  light.shadow.radius = 1;
+  light.shadow.radius = spec.radius ?? 1;
 }
 
 export function buildShadowFogScene(spec: ShadowFogSpec, material: Material) {
@@ -34,12 +36,12 @@ export function buildShadowFogScene(spec: ShadowFogSpec, material: Material) {
   ground.receiveShadow = true;
   const sun = new DirectionalLight(0xfff2e0, 1.4);
   sun.position.set(1.5, 4, 1);
-  castShadow(sun, spec.shadows);
+  castShadow(sun, spec);
   Object.assign(sun.shadow.camera, { left: -3, right: 3, top: 3, bottom: -3, near: 0.5, far: 12 });
   sun.shadow.camera.updateProjectionMatrix();
   const spot = new SpotLight(0x88aaff, 14, 0, 0.55, 0.35, 1.5);
   spot.position.set(-2, 3, 1.5);
-  castShadow(spot, spec.shadows);
+  castShadow(spot, spec);
   const hemi = new HemisphereLight(0x8899bb, 0x221100, 0.35);
   scene.add(ball, ground, sun, sun.target, spot, spot.target, hemi);
   if (spec.fog) scene.fog = new Fog(...spec.fog);
@@ -54,5 +56,5 @@ export function buildShadowFogScene(spec: ShadowFogSpec, material: Material) {
     sun.shadow.dispose();
     spot.shadow.dispose();
   };
-  return { scene, camera, dispose };
+  return { scene, camera, casters: [sun, spot], dispose };
 }

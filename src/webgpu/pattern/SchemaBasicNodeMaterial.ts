@@ -12,6 +12,7 @@ import { threeFieldsFromJSON } from '../../params/threeJSON';
 import { assignThreeParameter, MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../../materials/optionsJSON';
 import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from '../schemaOptions';
+import { srgbFog } from '../srgbFog';
 import { warnUnsupported } from '../unsupported';
 import { assignPhongVariants, gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from '../classicLit';
 
@@ -127,6 +128,11 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
     } finally {
       fields.emissiveNode = UNLIT_EMISSIVE;
     }
+  }
+
+  // Fog in the output's sRGB, as the WebGL classes (three's meshphong chunks) mix it (srgbFog.ts).
+  override setupFog(builder: NodeBuilder, outputNode: Node): Node {
+    return srgbFog(builder, outputNode as Node<'vec4'>) ?? super.setupFog(builder, outputNode);
   }
 
   /** Every option and three parameter of `source`; textures are shared, as three's copy does. */

@@ -3,6 +3,7 @@
 import { PCFShadowMap } from 'three';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
+import { webglShadowFilter } from '../../../../src/webgpu/webglShadowFilter';
 import { buildShadowFogScene, type ShadowFogSpec } from '../../../../tools/page/shadowFogScene';
 import { renderer, renderPixels } from '../../../../tools/page/gl';
 import { gpuRenderer, type Backend } from '../gpu';
@@ -26,10 +27,14 @@ export function renderWebGLShadowFog(args: Args) {
   }
 }
 
-/** WebGPURenderer on a backend, PhongModelNodeMaterial. */
-export async function renderNodeShadowFog(args: Args & { backend: Backend }) {
+/**
+ * WebGPURenderer on a backend, PhongModelNodeMaterial; the lights' shadows filtered by three's PCF
+ * filter node, or by ours that takes WebGL's taps (`filter: 'webgl'`, src/webgpu/webglShadowFilter).
+ */
+export async function renderNodeShadowFog(args: Args & { backend: Backend; filter?: 'three' | 'webgl' }) {
   const r = await gpuRenderer(args.backend, args.spec.size, args.spec.size);
-  const { scene, camera, dispose } = buildShadowFogScene(args.spec, new PhongModelNodeMaterial(args.material));
+  const { scene, camera, casters, dispose } = buildShadowFogScene(args.spec, new PhongModelNodeMaterial(args.material));
+  if (args.filter === 'webgl') for (const light of casters) Object.assign(light.shadow, { filterNode: webglShadowFilter });
   r.shadowMap.enabled = true;
   r.shadowMap.type = PCFShadowMap;
   try {
