@@ -61,6 +61,13 @@ const plane = (gl: string, node: string, args: object, fog: boolean): Case => ({
   ...(fog ? { control: { label: 'without the fog', gl: [gl, args] as [string, object] } } : {}),
 });
 
+// Unlit on a sphere: derivatives at the silhouette, where a 2×2 quad is half outside the triangle.
+const RIM = { diffuse: 0xe0d0c0, ambient: 0x6677aa, specular: 0x999999, shininess: 30, emissive: 0x0a0805 };
+const rim = (surface: 'pattern' | 'texture', material: object): Case => {
+  const spec = { size: 160, geometry: { kind: 'sphere', widthSegments: 64, heightSegments: 48 }, camera: { position: [0.3, 0.4, 3.2], target: [0, 0, 0], fov: 45 }, lights: [], material };
+  return { page: () => lights, gl: ['renderWebGLLitSurface', { surface, spec, lit: false }], node: ['renderNodeLitSurface', { surface, spec, lit: false }] };
+};
+
 const CASES: Record<string, Case> = {
   'the classic model (Blinn) with five kinds of lights': phong(fiveLightScene({ ...SURFACE, specularModel: 'blinn' })),
   "Phong (specularModel 'phong') with five kinds of lights": phong(fiveLightScene({ ...SURFACE, specularModel: 'phong' })),
@@ -69,6 +76,8 @@ const CASES: Record<string, Case> = {
   "brdf 'three' under fog and two shadow-casting lights: the fog seen": shadowFog({ label: 'without the fog', spec: { ...SHADOW_FOG, fog: null } }),
   'stripes with box AA on a grazing plane': plane('patternPictureGL', 'patternPictureNode', { ...PLANE, material: STRIPES }, false),
   'stripes with box AA on a grazing plane, under fog': plane('patternPictureGL', 'patternPictureNode', { ...PLANE, material: STRIPES }, true),
+  "stripes with box AA on a sphere: its silhouette's quads": rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'box', frequency: 6, width: 0.4 }),
+  "stripes with fwidth AA on a sphere: its silhouette's quads": rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'fwidth', frequency: 6, width: 0.4 }),
   'TextureMaterial with a LOD bias of +1.5 on a grazing plane': plane('texturePictureGL', 'texturePictureNode', { ...PLANE, ...TEXTURE }, false),
   'TextureMaterial with a LOD bias of +1.5, under fog': plane('texturePictureGL', 'texturePictureNode', { ...PLANE, ...TEXTURE }, true),
 };
@@ -90,6 +99,36 @@ describe.each(BACKENDS)('one picture, both renderers: WebGPURenderer (%s backend
     expect(s.p999, formatStats(s)).toBeLessThanOrEqual(4);
     expect(s.mean, formatStats(s)).toBeLessThanOrEqual(0.1);
     expect(s.max, formatStats(s)).toBeLessThanOrEqual(16);
+  });
+
+  // Not at the bar on native WebGPU, bounded to what was measured (and why):
+  // - the texture's automatic level on the sphere: 4 pixels of one row at the top of its silhouette
+  //   (max 23/255, measured), where the quad's other row extrapolates uv far past the triangle; read there
+  //   through textureGrad with WebGL's derivatives (webglDerivatives.ts), elsewhere equal;
+  // - the height map read at level 1 in the vertex stage: three's WebGPU backend makes the map's
+  //   mip levels with its own render pass, WebGL with glGenerateMipmap, and the levels differ by
+  //   a step or so: the displaced hills move by a fraction of a pixel, so silhouette pixels swap
+  //   between hill and background (max 207/255, p99.9 51/255, mean 0.24/255, measured). Read at level 0 the same hills differ by ≤ 18/255
+  //   at 3 pixels. forceWebGL meets the bar in both (its mip levels are glGenerateMipmap's).
+  const BOUNDED = {
+    'TextureMaterial with a LOD bias of +1.5 on a sphere': { c: rim('texture', { ...RIM, bias: 1.5 }), p999: 2, max: 24, mean: 0.1 },
+    'a height map read at level 1 (TextureMaterial’s displacementLevel)': {
+      c: { page: () => surfaces, gl: ['heightPictureGL', { width: 200, height: 150 }], node: ['heightPictureNode', { width: 200, height: 150 }] } as Case,
+      p999: 64,
+      max: 224,
+      mean: 0.3,
+    },
+  };
+  it.each(Object.keys(BOUNDED))('%s: p99 ≤ 2/255 (4/255 for the height map on native WebGPU), the rest bounded', async (name) => {
+    const { c, ...bound } = BOUNDED[name as keyof typeof BOUNDED];
+    const s = pixelStats(await draw(c.page(), c.gl), await draw(c.page(), c.node, backend));
+    console.log(`FIGURE parity ${backend} ${name}: ${formatStats(s)}`);
+    expect(s.coverage).toBeGreaterThan(0.3);
+    const native = backend === 'webgpu';
+    expect(s.p99, formatStats(s)).toBeLessThanOrEqual(native && name.startsWith('a height map') ? 4 : 2);
+    expect(s.p999, formatStats(s)).toBeLessThanOrEqual(native ? bound.p999 : 2);
+    expect(s.mean, formatStats(s)).toBeLessThanOrEqual(native ? bound.mean : 0.1);
+    expect(s.max, formatStats(s)).toBeLessThanOrEqual(native ? bound.max : 8);
   });
 
   it.each(Object.keys(CASES))('%s: p99 ≤ 2/255, max ≤ 8/255', async (name) => {

@@ -54,10 +54,12 @@ describe('the height map moves the same vertices on both renderers', () => {
       const flat = decodePixels(await h.call<EncodedPixels>('heightPictureNode', { width: W, height: H, backend }));
       const d = diffImages(gl, flat);
       expect(d.fractionOver(2), `${backend}: pixels over 2/255 (worst ${d.max}/255, mean ${d.mean.toFixed(3)})`).toBeLessThanOrEqual(0.01);
-      // Not yet at the bar on native WebGPU: 42 of 30000 pixels differ by more than 8/255 (worst
+      // Not at the bar on native WebGPU: 42 of 30000 pixels differ by more than 8/255 (worst
       // 207, measured), on the hills' silhouettes and along steep slopes where the checks are
-      // seen edge-on, so a sub-pixel difference in the displaced vertices moves an edge. Held
-      // there to its mean (measured 0.11/255) until that is understood; forceWebGL meets 8/255.
+      // seen edge-on. The cause is the height map's level 1: three's WebGPU backend makes mip
+      // levels with a render pass of its own, WebGL with glGenerateMipmap, a step or so apart, so
+      // the displaced vertices move by a fraction of a pixel (read at level 0: ≤ 18/255 at 3
+      // pixels; webgpu.parity.test.ts). Held to its mean (measured 0.11/255); forceWebGL meets 8/255.
       if (backend === 'webgl') expect(d.max, `${backend}: worst pixel, /255`).toBeLessThanOrEqual(8);
       else expect(d.mean, `${backend}: mean difference, /255`).toBeLessThanOrEqual(0.25);
     });

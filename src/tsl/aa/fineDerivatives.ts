@@ -1,9 +1,8 @@
 // Screen derivatives per pixel on both backends. WGSL's dpdx/dpdy (what TSL's dFdx/dFdy become
-// there) may be coarse: one value per 2×2 quad, and SwiftShader's are; GLSL's dFdx on WebGL is
-// per pixel here. On a perspective plane a quad's rows have different footprints, so a coarse
-// derivative moves the filtered edges: against WebGL's picture of box-filtered stripes on a
-// grazing plane, native WebGPU's worst pixel was 17/255 with coarse, 10/255 with fine derivatives
-// (SwiftShader). dpdxFine/dpdyFine are per pixel, as the filters' twins assume.
+// there) may be coarse: one value per 2×2 quad, and SwiftShader's are; so is GLSL's dFdx on
+// SwiftShader, taken from the quad's other row (the node materials match that where they must:
+// src/webgpu/pattern/webglDerivatives.ts). dpdxFine/dpdyFine are per pixel, as the filters'
+// twins assume; on the WebGL backend GLSL ES has only dFdx.
 import { dFdx, dFdy, nodeObject } from 'three/tsl';
 import { TempNode, type Node, type NodeBuilder } from 'three/webgpu';
 
