@@ -1,14 +1,16 @@
 // Screen derivatives as WebGLRenderer takes them on the same rasteriser, for the node materials'
-// filters and level controls. SwiftShader's derivatives (GLSL's dFdx and WGSL's dpdx alike, and the
-// implicit level of a texture read) are coarse: one value per 2×2 quad, dFdx from the quad's first
-// row in memory, dFdy from its first column. A WebGL framebuffer's first row is the picture's
-// bottom, a WebGPU one's its top. So WebGL's dFdx is the difference along the quad's lower row and
-// WGSL's (coarse or per pixel) along the upper one; where the rows' footprints differ (a
-// silhouette, where the quad's other row extrapolates the triangle far past its edge; a grazing
-// plane) the filtered colour differed by up to 27/255 (measured, fwidth stripes on a sphere's rim).
+// filters and level controls. SwiftShader's dFdx (GLSL) and dpdx (WGSL) are both coarse: one
+// value per 2×2 quad, dFdx from the quad's first row in memory, dFdy from its first column. A
+// WebGL framebuffer's first row is the picture's bottom, a WebGPU one's its top, so WebGL's dFdx
+// is the difference along the quad's lower row, WGSL's coarse one along the upper row (and
+// dpdxFine along each pixel's own row). Where the rows' footprints differ (a silhouette, where
+// the quad's other row extrapolates the triangle far past its edge; a grazing plane) the filtered
+// colour differed by up to 27/255 (measured: fwidth stripes at a sphere's rim; 1/255 with these).
 // On WGSL the lower row's difference is dpdxCoarse + dpdyCoarse(dpdxFine): the upper row's plus
-// the change from the upper row to the lower. dFdy is the first column on both (its sign is
+// its change from the upper row to the lower. dFdy is the left column on both (its sign is
 // WebGPU's, downwards: the filters read only footprint extents). On the WebGL backend, GLSL's own.
+// Measured on SwiftShader only (no GPU run yet): where both APIs give per-pixel derivatives, this
+// is a per-quad one, off by what the two differ by (here: 8/255 on a grazing plane, 27/255 at a rim).
 import { dFdx, dFdy, nodeObject } from 'three/tsl';
 import { TempNode, type Node, type NodeBuilder } from 'three/webgpu';
 
