@@ -104,8 +104,7 @@ export class TextureNodeMaterial extends SchemaBasicNodeMaterial<TextureMaterial
   override setupDiffuseColor(builder: NodeBuilder): void {
     const p = this.params;
     // Without a map, white (TextureMaterial's slSurfaceColor); TextureMaterial's unlit surface replaces diffuseColor.rgb.
-    const wgsl = (builder as unknown as { renderer: { backend: { isWebGPUBackend?: boolean } } }).renderer.backend.isWebGPUBackend === true;
-    const surface = p.map ? textureSurface(this.slNodes, p.lod as string, p.display as string, wgsl) : vec4(1);
+    const surface = p.map ? textureSurface(this.slNodes, p.lod as string, p.display as string) : vec4(1);
     this.colorNode = vec4(surface.rgb, surface.a) as unknown as Node<'vec4'>;
     try {
       super.setupDiffuseColor(builder);

@@ -76,8 +76,6 @@ const CASES: Record<string, Case> = {
   "brdf 'three' under fog and two shadow-casting lights: the fog seen": shadowFog({ label: 'without the fog', spec: { ...SHADOW_FOG, fog: null } }),
   'stripes with box AA on a grazing plane': plane('patternPictureGL', 'patternPictureNode', { ...PLANE, material: STRIPES }, false),
   'stripes with box AA on a grazing plane, under fog': plane('patternPictureGL', 'patternPictureNode', { ...PLANE, material: STRIPES }, true),
-  "stripes with box AA on a sphere: its silhouette's quads": rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'box', frequency: 6, width: 0.4 }),
-  "stripes with fwidth AA on a sphere: its silhouette's quads": rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'fwidth', frequency: 6, width: 0.4 }),
   'TextureMaterial with a LOD bias of +1.5 on a grazing plane': plane('texturePictureGL', 'texturePictureNode', { ...PLANE, ...TEXTURE }, false),
   'TextureMaterial with a LOD bias of +1.5, under fog': plane('texturePictureGL', 'texturePictureNode', { ...PLANE, ...TEXTURE }, true),
 };
@@ -102,16 +100,23 @@ describe.each(BACKENDS)('one picture, both renderers: WebGPURenderer (%s backend
   });
 
   // Not at the bar on native WebGPU, bounded to what was measured (and why):
-  // - the texture's automatic level on the sphere: 4 pixels of one row at the top of its silhouette
-  //   (max 23/255, measured), where the quad's other row extrapolates uv far past the triangle; read there
-  //   through textureGrad with WebGL's derivatives (webglDerivatives.ts), elsewhere equal;
+  // - a sphere's silhouette under derivative-based filters (box and fwidth stripes, the texture's
+  //   automatic level): SwiftShader's dFdx (GLSL) and dpdx (WGSL) are both coarse, one value per
+  //   2×2 quad taken from the quad's first row in memory, which is the picture's bottom row on
+  //   WebGL and its top row on WebGPU. Where the quad's other row extrapolates the triangle far
+  //   past its edge, the two footprints differ: max 23–27/255 on a few rim pixels (measured),
+  //   elsewhere equal. Both APIs compile to the same hardware derivative, so on a GPU whose
+  //   derivatives are per pixel the two agree; copying WebGL's row choice into the WGSL would
+  //   buy the bar here with a per-quad derivative there;
   // - the height map read at level 1 in the vertex stage: three's WebGPU backend makes the map's
   //   mip levels with its own render pass, WebGL with glGenerateMipmap, and the levels differ by
   //   a step or so: the displaced hills move by a fraction of a pixel, so silhouette pixels swap
-  //   between hill and background (max 207/255, p99.9 51/255, mean 0.24/255, measured). Read at level 0 the same hills differ by ≤ 18/255
+  //   between hill and background (max 207/255, p99.9 51/255, mean 0.26/255, measured). Read at level 0 the same hills differ by ≤ 18/255
   //   at 3 pixels. forceWebGL meets the bar in both (its mip levels are glGenerateMipmap's).
   const BOUNDED = {
-    'TextureMaterial with a LOD bias of +1.5 on a sphere': { c: rim('texture', { ...RIM, bias: 1.5 }), p999: 2, max: 24, mean: 0.1 },
+    "stripes with box AA on a sphere: its silhouette's quads": { c: rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'box', frequency: 6, width: 0.4 }), p999: 6, max: 32, mean: 0.1 },
+    "stripes with fwidth AA on a sphere: its silhouette's quads": { c: rim('pattern', { ...RIM, pattern: 'stripes', antialias: 'fwidth', frequency: 6, width: 0.4 }), p999: 6, max: 32, mean: 0.1 },
+    'TextureMaterial with a LOD bias of +1.5 on a sphere': { c: rim('texture', { ...RIM, bias: 1.5 }), p999: 6, max: 32, mean: 0.1 },
     'a height map read at level 1 (TextureMaterial’s displacementLevel)': {
       c: { page: () => surfaces, gl: ['heightPictureGL', { width: 200, height: 150 }], node: ['heightPictureNode', { width: 200, height: 150 }] } as Case,
       p999: 64,

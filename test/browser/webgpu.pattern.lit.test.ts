@@ -86,10 +86,11 @@ describe.each(BACKENDS)('lit PatternNodeMaterial / TextureNodeMaterial on WebGPU
     }
   });
 
-  // On native WebGPU the texture's automatic level still differs from WebGL at a few pixels of the
-  // sphere's silhouette, lit or not (measured unlit: max 23/255, p99 1/255); the patterns' 'box' and
-  // 'fwidth' take WebGL's derivatives there (src/webgpu/pattern/webglDerivatives.ts; unlit max 1/255).
-  // Lighting must add nothing: the lit picture's worst pixel within 2/255 of the unlit one's.
+  // On native WebGPU the derivative-based filters differ from WebGL at a few pixels of the sphere's
+  // silhouette, lit or not (measured unlit: max 23–27/255, p99 1/255): SwiftShader's derivatives
+  // are per 2×2 quad, from the quad's bottom row on WebGL and its top row on WebGPU
+  // (webgpu.parity.test.ts). Lighting must add nothing: the lit picture's worst pixel within 2/255
+  // of the unlit one's.
   const DERIVATIVE_CASES = {
     "pattern, 'box' AA": { surface: 'pattern', material: { ...SURFACE, pattern: 'stripes', antialias: 'box', frequency: 6, width: 0.4 } },
     "pattern, 'fwidth' AA": { surface: 'pattern', material: { ...SURFACE, pattern: 'stripes', antialias: 'fwidth', frequency: 6, width: 0.4 } },

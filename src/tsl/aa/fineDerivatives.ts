@@ -1,7 +1,6 @@
 // Screen derivatives per pixel on both backends. WGSL's dpdx/dpdy (what TSL's dFdx/dFdy become
 // there) may be coarse: one value per 2×2 quad, and SwiftShader's are; so is GLSL's dFdx on
-// SwiftShader, taken from the quad's other row (the node materials match that where they must:
-// src/webgpu/pattern/webglDerivatives.ts). dpdxFine/dpdyFine are per pixel, as the filters'
+// SwiftShader, taken from the quad's other row. dpdxFine/dpdyFine are per pixel, as the filters'
 // twins assume; on the WebGL backend GLSL ES has only dFdx.
 import { dFdx, dFdy, nodeObject } from 'three/tsl';
 import { TempNode, type Node, type NodeBuilder } from 'three/webgpu';

@@ -2,7 +2,7 @@
 // TSL siblings of the GLSL library): PatternMaterial's slPatternCoverage, as a node. Every
 // pattern has the same four signatures, so selecting one is only naming it.
 import { float, int, Loop } from 'three/tsl';
-import { dFdxWebGL, dFdyWebGL } from './webglDerivatives';
+import { dFdxFine, dFdyFine } from '../../tsl/aa/fineDerivatives';
 import type { Node } from 'three/webgpu';
 import { slSupersampleOffset } from '../../tsl/aa/supersample';
 import * as tsl from '../../tsl/pattern/index';
@@ -31,8 +31,8 @@ export function patternCoverage(pattern: PatternName, mode: AntialiasMode, uv: V
   const point = variant<Point>(pattern, '');
   if (mode === 'none') return point(uv, f, w);
   if (mode === 'blur') return variant<Blur>(pattern, 'Blur')(uv, f, w, u.blur);
-  const dx = dFdxWebGL(uv).toVar('slDx');
-  const dy = dFdyWebGL(uv).toVar('slDy');
+  const dx = dFdxFine(uv).toVar('slDx');
+  const dy = dFdyFine(uv).toVar('slDy');
   if (mode === 'fwidth') return variant<Filtered>(pattern, 'Fwidth')(uv, dx, dy, f, w);
   if (mode === 'box') return variant<Filtered>(pattern, 'Box')(uv, dx, dy, f, w);
   // 'supersample': N×N point samples over the footprint; the bound is a uniform, not a per-pixel value.
