@@ -8,15 +8,15 @@ import { Color, DoubleSide, Material, type MaterialJSON, type MeshPhongMaterial,
 import { diffuseColor, emissive, materialEmissive, materialReference, vec3, vec4 } from 'three/tsl';
 import { MeshPhongNodeMaterial, PhongLightingModel, type LightingModel, type Node, type NodeBuilder } from 'three/webgpu';
 import { PHONG_MODEL_SCHEMA } from '../params/lighting';
-import { hasOwn, validateOptions, validateParam, type ParamValue } from '../params/schema';
+import { hasOwn, type ParamValue } from '../params/schema';
 import { threeFieldsFromJSON } from '../params/threeJSON';
 import { assignThreeParameter, MATERIAL_PARAMETERS, PHONG_PARAMETERS } from '../params/threeParameters';
 import type { ValuesOf } from '../params/types';
 import type { PhongModelOptions } from '../materials/PhongModelMaterial';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../materials/optionsJSON';
-import { gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from './classicLit';
+import { gouraudLighting, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from './classicLit';
 import { srgbFog } from './srgbFog';
-import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from './schemaOptions';
+import { initOptions, installSchemaProperties, optionName, setOption, setOptions, type SchemaHost } from './schemaOptions';
 import { warnUnsupported, warnUnsupportedCombination } from './unsupported';
 
 const PARAMETERS = { ...MATERIAL_PARAMETERS, ...PHONG_PARAMETERS };
@@ -53,17 +53,12 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     super();
     Object.defineProperty(this, 'isPhongModelNodeMaterial', { value: true });
     // Everything validated before any state is touched: a bad option leaves nothing half-built.
-    const { own, three } = splitOptions(this, options);
-    const values = { ...validateOptions(OWNER, PHONG_MODEL_SCHEMA, {}, '', true), ...own };
-    Object.defineProperty(this, 'params', { value: {}, enumerable: false });
-    for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    initOptions(this, options, this.applyOption);
   }
 
   /** Validates and applies one option: the path every property setter takes. */
   setParam(name: string, value: unknown): void {
-    const option = optionName(this, name, value);
-    this.storeParam(option, validateParam(OWNER, name, PHONG_MODEL_SCHEMA[option as keyof typeof PHONG_MODEL_SCHEMA], value));
+    setOption(this, name, value, this.applyOption);
   }
 
   getParam(name: string): ParamValue {
@@ -72,9 +67,7 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
 
   /** Sets several options (ours and three's) at once; all are validated before any is applied. */
   setOptions(options: PhongModelOptions | null | undefined): this {
-    const { own, three } = splitOptions(this, options);
-    for (const [key, value] of Object.entries(own)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    setOptions(this, options, this.applyOption);
     return this;
   }
 
@@ -83,16 +76,13 @@ export class PhongModelNodeMaterial extends MeshPhongNodeMaterial implements Sch
     return { ...this.params };
   }
 
-  private storeParam(name: string, value: ParamValue): void {
-    const before = this.params[name];
-    // fixed lights are data: only their coming or going changes the shader
-    if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) this.needsUpdate = true;
-    this.params[name] = value;
-    if (name === 'twoSided' && value === true) this.side = DoubleSide;
-    warnUnsupported(name, value);
-    warnUnsupportedCombination(this.params);
-    const spec = PHONG_MODEL_SCHEMA[name as keyof typeof PHONG_MODEL_SCHEMA];
-    if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
+  // What a stored value does besides being stored (an arrow: initOptions calls it before the class's fields exist).
+  private get applyOption() {
+    return (name: string, value: ParamValue): void => {
+      if (name === 'twoSided' && value === true) this.side = DoubleSide;
+      warnUnsupported(name, value);
+      warnUnsupportedCombination(this.params);
+    };
   }
 
   // Our models: three's diffuseColor is the surface colour alone (map × vertex colour × opacity),

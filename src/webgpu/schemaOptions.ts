@@ -3,7 +3,8 @@
 // three's node materials instead of ShaderMaterial. The schemas themselves are src/params'.
 import type { Texture } from 'three';
 import { hasOwn, OptionError, optionsArgument, ownEntries, validateOptions, validateParam, type ParamValue, type Schema } from '../params/schema';
-import { checkThreeParameter, type Kind } from '../params/threeParameters';
+import { assignThreeParameter, checkThreeParameter, type Kind } from '../params/threeParameters';
+import { hasFixedLights } from './classicLit';
 
 /** three's `color` is our `diffuse`, as in the WebGL classes. */
 const ALIASES: Record<string, string> = { color: 'diffuse' };
@@ -83,3 +84,46 @@ export function installSchemaProperties(cls: { prototype: object }, schema: Sche
 
 /** The textures an option set holds (for dispose and JSON). */
 export const texturesOf = (params: Record<string, ParamValue>): Texture[] => Object.values(params).filter((v): v is Texture => !!v && (v as Texture).isTexture === true);
+
+/** A node material whose options are a schema: its values, and the one way each validated value is stored. */
+export interface OptionHost extends SchemaHost {
+  readonly params: Record<string, ParamValue>;
+  needsUpdate: boolean;
+}
+/** What a class does with a validated value besides storing it (uniforms, side, warnings). */
+export type ApplyOption = (name: string, value: ParamValue) => void;
+
+/**
+ * Stores a validated value, as SchemaMaterial does: the material is rebuilt where the option
+ * changes the program, and where fixed lights come or go (they are data otherwise).
+ */
+export function storeOption(host: OptionHost, name: string, value: ParamValue, apply: ApplyOption): void {
+  const before = host.params[name];
+  if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) host.needsUpdate = true;
+  host.params[name] = value;
+  apply(name, value);
+  const spec = host.schema[name];
+  if ('program' in spec && spec.program && before !== value) host.needsUpdate = true;
+}
+
+/** The constructor's work: the schema's defaults, then `options` (ours and three's), everything validated before anything is stored. */
+export function initOptions(host: OptionHost, options: unknown, apply: ApplyOption): void {
+  const { own, three } = splitOptions(host, options);
+  const values = { ...validateOptions(host.owner, host.schema, {}, '', true), ...own };
+  Object.defineProperty(host, 'params', { value: {}, enumerable: false });
+  for (const [key, value] of Object.entries(values)) storeOption(host, key, value, apply);
+  for (const [key, value] of Object.entries(three)) assignThreeParameter(host as unknown as Record<string, unknown>, key, value);
+}
+
+/** setParam: one option validated and stored, by its name or alias. */
+export function setOption(host: OptionHost, name: string, value: unknown, apply: ApplyOption): void {
+  const option = optionName(host, name, value);
+  storeOption(host, option, validateParam(host.owner, name, host.schema[option], value), apply);
+}
+
+/** setOptions: several options (ours and three's), all validated before any is stored. */
+export function setOptions(host: OptionHost, options: unknown, apply: ApplyOption): void {
+  const { own, three } = splitOptions(host, options);
+  for (const [key, value] of Object.entries(own)) storeOption(host, key, value, apply);
+  for (const [key, value] of Object.entries(three)) assignThreeParameter(host as unknown as Record<string, unknown>, key, value);
+}

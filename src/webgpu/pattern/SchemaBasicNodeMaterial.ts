@@ -7,14 +7,14 @@
 import { Color, Material, type MaterialJSON, type Texture } from 'three';
 import { diffuseColor, materialReference, vec3 } from 'three/tsl';
 import { MeshBasicNodeMaterial, type LightingNode, type Node, type NodeBuilder } from 'three/webgpu';
-import { hasOwn, validateOptions, validateParam, type ParamValue, type Schema } from '../../params/schema';
+import { hasOwn, type ParamValue, type Schema } from '../../params/schema';
 import { threeFieldsFromJSON } from '../../params/threeJSON';
-import { assignThreeParameter, MATERIAL_PARAMETERS } from '../../params/threeParameters';
+import { MATERIAL_PARAMETERS } from '../../params/threeParameters';
 import { OPTIONS_KEY, optionsFromJSON, optionsToJSON, type JSONMeta } from '../../materials/optionsJSON';
-import { installSchemaProperties, optionName, splitOptions, type SchemaHost } from '../schemaOptions';
+import { initOptions, installSchemaProperties, optionName, setOption, setOptions, type SchemaHost } from '../schemaOptions';
 import { srgbFog } from '../srgbFog';
 import { warnUnsupported } from '../unsupported';
-import { assignPhongVariants, gouraudLighting, hasFixedLights, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from '../classicLit';
+import { assignPhongVariants, gouraudLighting, isGouraud, ownLightingModel, setupGouraudVertex, withFixedLights } from '../classicLit';
 
 type V3 = Node<'vec3'>;
 /** NodeMaterial's fields missing from MeshBasicNodeMaterial's typings. */
@@ -34,12 +34,8 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
     Object.defineProperty(this, 'owner', { value: owner });
     Object.defineProperty(this, 'schema', { value: schema });
     // Everything validated before any state is touched: a bad option leaves nothing half-built.
-    const { own, three } = splitOptions(this, options);
-    const values = { ...validateOptions(owner, schema, {}, '', true), ...own };
-    Object.defineProperty(this, 'params', { value: {}, enumerable: false });
     this.initNodes();
-    for (const [key, value] of Object.entries(values)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    initOptions(this, options, this.applyOption);
     // Unlit, our WebGL classes add no emissive. three's NodeMaterial would add material.emissive ×
     // emissiveIntensity (our `emissive` option is a Color), and a MeshBasicMaterial has no
     // emissiveIntensity: undefined makes the sum NaN, drawn black.
@@ -58,8 +54,7 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
 
   /** Validates and applies one option: the path every property setter takes. */
   setParam(name: string, value: unknown): void {
-    const option = optionName(this, name, value);
-    this.storeParam(option, validateParam(this.owner, name, this.schema[option], value));
+    setOption(this, name, value, this.applyOption);
   }
 
   getParam(name: string): ParamValue {
@@ -68,9 +63,7 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
 
   /** Sets several options (ours and three's) at once; all are validated before any is applied. */
   setOptions(options: Options | null | undefined): this {
-    const { own, three } = splitOptions(this, options);
-    for (const [key, value] of Object.entries(own)) this.storeParam(key, value);
-    for (const [key, value] of Object.entries(three)) assignThreeParameter(this as unknown as Record<string, unknown>, key, value);
+    setOptions(this, options, this.applyOption);
     return this;
   }
 
@@ -79,15 +72,12 @@ export abstract class SchemaBasicNodeMaterial<Options extends object> extends Me
     return { ...this.params };
   }
 
-  private storeParam(name: string, value: ParamValue): void {
-    const before = this.params[name];
-    // fixed lights are data: only their coming or going changes the shader
-    if (name === 'fixedLights' && hasFixedLights(before) !== hasFixedLights(value)) this.needsUpdate = true;
-    this.params[name] = value;
-    this.applyParam(name, value);
-    warnUnsupported(name, value, this.owner);
-    const spec = this.schema[name];
-    if ('program' in spec && spec.program && before !== value) this.needsUpdate = true;
+  // What a stored value does besides being stored: the subclass's uniforms, the warnings.
+  private get applyOption() {
+    return (name: string, value: ParamValue): void => {
+      this.applyParam(name, value);
+      warnUnsupported(name, value, this.owner);
+    };
   }
 
   // Lit: nothing but the lights (and c_e) is seen; unlit, MeshBasicNodeMaterial's surface colour.
