@@ -1,4 +1,4 @@
-import { DataTexture, FloatType, RedFormat, RGFormat, Uniform, Vector4, type Camera, type WebGLRenderer } from 'three';
+import { DataTexture, FloatType, RedFormat, RGFormat, Uniform, Vector4, WebGPUCoordinateSystem, type Camera } from 'three';
 import { binLights, clusterSliceScaleBias, type ClusterGrid, type ClusterLists, type ClusterView } from './clusterBins';
 import type { SourcedLight } from './packLights';
 
@@ -29,10 +29,17 @@ export function createClusterUniforms() {
     slClusterParams: new Uniform(new Vector4(0, 0, 0, 0)),
   };
 }
-type ClusterUniforms = ReturnType<typeof createClusterUniforms>;
+export type ClusterUniforms = ReturnType<typeof createClusterUniforms>;
 
-// near and far from the projection itself (works for any camera, an ArrayCamera's too)
-function depthRange(p: ArrayLike<number>, orthographic: boolean): [number, number] {
+/** What the binning needs of a renderer: the largest texture side (WebGLRenderer has it; WebGPURenderer's lighting passes its own). */
+export interface ClusterLimits {
+  capabilities: { maxTextureSize: number };
+}
+
+// near and far from the projection itself (works for any camera, an ArrayCamera's too); a
+// projection for WebGPU maps depth to 0…1 rather than −1…1 (WebGPURenderer's cameras)
+function depthRange(p: ArrayLike<number>, orthographic: boolean, zeroToOne: boolean): [number, number] {
+  if (zeroToOne) return orthographic ? [p[14] / p[10], (p[14] - 1) / p[10]] : [p[14] / p[10], p[14] / (p[10] + 1)];
   return orthographic ? [(p[14] + 1) / p[10], (p[14] - 1) / p[10]] : [p[14] / (p[10] - 1), p[14] / (p[10] + 1)];
 }
 
@@ -57,7 +64,7 @@ export class ClusterData {
   }
 
   /** Bins the finite-range lights into the uniforms, once per packing. */
-  ensure(u: ClusterUniforms, renderer: WebGLRenderer): void {
+  ensure(u: ClusterUniforms, renderer: ClusterLimits): void {
     if (this.binned || !this.camera) return;
     this.binned = true;
     const p = this.camera.projectionMatrix.elements;
@@ -71,7 +78,7 @@ export class ClusterData {
       this.spheres.set([v[0], v[1], v[2], L.range], i * 4);
       farthest = Math.max(farthest, -v[2] + L.range);
     }
-    let [near, far] = depthRange(p, orthographic);
+    let [near, far] = depthRange(p, orthographic, this.camera.coordinateSystem === WebGPUCoordinateSystem);
     // an infinite far plane slices to the farthest light instead
     if (!Number.isFinite(far) || far <= near) far = Math.max(farthest, near * 2);
     const view: ClusterView = { projection: p, near, far, orthographic };
@@ -79,7 +86,7 @@ export class ClusterData {
     this.upload(u, renderer, near, far, orthographic);
   }
 
-  private upload(u: ClusterUniforms, renderer: WebGLRenderer, near: number, far: number, orthographic: boolean): void {
+  private upload(u: ClusterUniforms, renderer: ClusterLimits, near: number, far: number, orthographic: boolean): void {
     const lists = this.lists!;
     const table = u.slClusterTable.value;
     const cells = table.image.data as Float32Array;

@@ -14,3 +14,6 @@ export { slDiffuseBrdf, slSpecularBrdf, type Brdf } from './brdf';
 export { slPhongLight, type SlLightSums, type SlPhongOptions } from './phongLight';
 export { slPhongPackedLight, slPackedLightIncidence } from './phongPackedLight';
 export { slPhongShapedLight, slShapedLightIncidence } from './phongShapedLight';
+export { slPhongLightSlot, slLightSlotIncidence, type SlShadowOf } from './phongLightSlot';
+export { slPhongSceneLights, type SlSceneLights } from './phongSceneLights';
+export { slClusterIndex } from './clusterIndex';

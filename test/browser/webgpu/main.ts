@@ -5,6 +5,7 @@ import * as glslUnderWebGPU from './scenes/glslUnderWebGPU';
 import * as packedLighting from './scenes/packedLighting';
 import * as phongNode from './scenes/phongNode';
 import * as tslExample from './scenes/tslExample';
+import * as manyPackedLights from './scenes/manyPackedLights';
 import * as tslLighting from './scenes/tslLighting';
 
-registerScenes({ convertNode, glslUnderWebGPU, packedLighting, phongNode, tslExample, tslLighting });
+registerScenes({ convertNode, glslUnderWebGPU, manyPackedLights, packedLighting, phongNode, tslExample, tslLighting });
