@@ -20,6 +20,14 @@ type V3 = Node<'vec3'>;
 type Direct = (l: V3, cl: V3) => void;
 /** Lights a row of the light texture holds (four texels each), as slPhongLightSlot reads it. */
 const LIGHTS_A_ROW = 256;
+/**
+ * The textures' first sizes: 4096 lights (256 KiB) and 262144 list entries (1 MiB). A texture
+ * grown during a render was read one render late on native WebGPU (the first frame after 300
+ * lights became 1000 read the old lists; the WebGL backend did not), so they start big enough
+ * for the scenes we test: 1000 lights of range 1.5 over a floor take 141129 entries.
+ */
+const FIRST_LIGHT_ROWS = 16;
+const FIRST_INDEX_ROWS = 64;
 
 const floatTexture = (width: number, height: number, format: typeof RGBAFormat | typeof RedFormat) => {
   const t = new DataTexture(new Float32Array(width * height * (format === RGBAFormat ? 4 : 1)), width, height, format, FloatType);
@@ -27,10 +35,20 @@ const floatTexture = (width: number, height: number, format: typeof RGBAFormat |
   return t;
 };
 
+/** A texture grown in place: the same object with a bigger image, its GPU copy dropped so three makes a new one. */
+function regrow(texture: DataTexture, image: { data: Float32Array; width: number; height: number }): void {
+  texture.image = image;
+  texture.dispose();
+  texture.needsUpdate = true;
+}
+
 export class PackedClusters {
   private readonly u = createClusterUniforms();
   private readonly clusters = new ClusterData();
-  private lights = floatTexture(LIGHTS_A_ROW * 4, 1, RGBAFormat);
+  private readonly lights = floatTexture(LIGHTS_A_ROW * 4, FIRST_LIGHT_ROWS, RGBAFormat);
+  // the lists' texture the shader reads; ClusterData swaps in a bigger one when they grow (see adoptIndices)
+  private readonly indices = this.u.slClusterIndices.value;
+
   private readonly grid = uniform(this.u.slClusterGrid.value).setGroup(renderGroup);
   private readonly params = uniform(this.u.slClusterParams.value).setGroup(renderGroup);
   // one set per shader stage, as PackedLightsData keeps a uniform array per stage
@@ -40,6 +58,12 @@ export class PackedClusters {
   mode: 'clustered' | 'shared' | 'none' = 'none';
   /** Counts the updates that wrote a texture (PackedLightsNode shows it to three's observer, see there). */
   version = 0;
+
+  constructor() {
+    const width = this.indices.image.width;
+    this.indices.image = { data: new Float32Array(width * FIRST_INDEX_ROWS), width, height: FIRST_INDEX_ROWS };
+    this.indices.needsUpdate = true;
+  }
 
   /**
    * Writes this render's lights (packLights' order: `global` lights of unlimited range first);
@@ -53,9 +77,9 @@ export class PackedClusters {
       this.writeLights(lights);
       this.clusters.invalidate(lights, global, camera);
       this.clusters.ensure(this.u, limits);
+      this.adoptIndices();
       this.tableEmpty = false;
       this.mode = 'clustered';
-      this.refreshNodes();
       this.version++;
       return global;
     }
@@ -77,10 +101,7 @@ export class PackedClusters {
 
   private writeLights(lights: readonly SourcedLight[]): void {
     const rows = Math.ceil(lights.length / LIGHTS_A_ROW);
-    if (rows > this.lights.image.height) {
-      this.lights.dispose();
-      this.lights = floatTexture(LIGHTS_A_ROW * 4, rows * 2, RGBAFormat);
-    }
+    if (rows > this.lights.image.height) regrow(this.lights, { data: new Float32Array(LIGHTS_A_ROW * 4 * 4 * rows * 2), width: LIGHTS_A_ROW * 4, height: rows * 2 });
     const data = this.lights.image.data as Float32Array;
     writeLightTexels(lights, data.subarray(0, lights.length * PACKED_LIGHT_FLOATS));
     this.lights.needsUpdate = true;
@@ -88,14 +109,13 @@ export class PackedClusters {
 
   /** Every cluster lists lights first … first + count − 1: all of them looped, none culled. */
   private shareList(first: number, count: number, limits: ClusterLimits): void {
-    const perRow = this.u.slClusterIndices.value.image.width;
+    const perRow = this.indices.image.width;
     const rows = Math.ceil(count / perRow);
-    if (rows > this.u.slClusterIndices.value.image.height) {
+    if (rows > this.indices.image.height) {
       if (rows > limits.capabilities.maxTextureSize) throw new RangeError(`shading-lab: PackedLighting holds at most ${perRow * limits.capabilities.maxTextureSize} lights on this GPU; the scene has ${first + count}.`);
-      this.u.slClusterIndices.value.dispose();
-      this.u.slClusterIndices.value = floatTexture(perRow, rows * 2, RedFormat);
+      regrow(this.indices, { data: new Float32Array(perRow * rows * 2), width: perRow, height: rows * 2 });
     }
-    const indices = this.u.slClusterIndices.value;
+    const indices = this.indices;
     const out = indices.image.data as Float32Array;
     for (let k = 0; k < count; k++) out[k] = first + k;
     indices.needsUpdate = true;
@@ -108,7 +128,14 @@ export class PackedClusters {
     table.needsUpdate = true;
     this.tableEmpty = false;
     this.u.slClusterParams.value.set(0, 0, first, perRow);
-    this.refreshNodes();
+  }
+
+  // ClusterData grows the lists by swapping in a new texture (which it filled): its image moves into ours
+  private adoptIndices(): void {
+    const made = this.u.slClusterIndices.value;
+    if (made === this.indices) return;
+    regrow(this.indices, made.image as { data: Float32Array; width: number; height: number });
+    this.u.slClusterIndices.value = this.indices;
   }
 
   private clearTable(): void {
@@ -118,19 +145,10 @@ export class PackedClusters {
     this.tableEmpty = true;
   }
 
-  // the binning and the list may have swapped a texture for a bigger one: the nodes follow
-  private refreshNodes(): void {
-    for (const s of this.stages.values()) {
-      s.table.value = this.u.slClusterTable.value;
-      s.indices.value = this.u.slClusterIndices.value;
-      s.lights.value = this.lights;
-    }
-  }
-
   /** The shader: the lights of p's cluster, each handed to `direct` (p in view space). */
   setup(stage: string, p: V3, direct: Direct): void {
     let s = this.stages.get(stage);
-    if (!s) this.stages.set(stage, (s = { table: texture(this.u.slClusterTable.value), indices: texture(this.u.slClusterIndices.value), lights: texture(this.lights) }));
+    if (!s) this.stages.set(stage, (s = { table: texture(this.u.slClusterTable.value), indices: texture(this.indices), lights: texture(this.lights) }));
     const { table, indices, lights } = s;
     const c = slClusterIndex(p, cameraProjectionMatrix, this.grid, this.params.xy).toVar();
     const cell = table.load(ivec2(c.y.mul(int(this.grid.x)).add(c.x), c.z)).toVar();

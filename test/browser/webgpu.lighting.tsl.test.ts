@@ -4,7 +4,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { assertWebGPU, type HarnessPage } from './harness/page';
 import { BACKENDS, openWebGPUHarness } from './webgpu/kit/harness';
-import { TSL_CASES } from './webgpu/kit/tslCases';
+import { LIGHTS_PER_CASE, TSL_CASES } from './webgpu/kit/tslCases';
 import { mulberry32 } from '../shared/random';
 import { decodePixels, type EncodedPixels } from './harness/page';
 import { formatStats, pixelStats } from './lighting/pixelStats';
@@ -30,7 +30,9 @@ describe.each(BACKENDS)('the TSL lighting functions on WebGPURenderer (%s backen
     const cases = Array.from({ length: COUNT }, () => TSL_CASES[name](rand));
     const slotCount = cases[0].slots.length;
     const slots = Array.from({ length: slotCount }, (_, k) => cases.flatMap((c) => c.slots[k]));
-    const result = await h.call<{ values: number[]; webgpu: boolean }>('evalTslLighting', { backend, name, count: COUNT, slots });
+    // cases with lights of their own: case i's from light i·LIGHTS_PER_CASE of one texture
+    const data = cases[0].data ? cases.flatMap((c) => c.data!) : undefined;
+    const result = await h.call<{ values: number[]; webgpu: boolean }>('evalTslLighting', { backend, name, count: COUNT, slots, data, lightsPerCase: data ? LIGHTS_PER_CASE : 0 });
     expect(result.webgpu, 'the backend three used').toBe(backend === 'webgpu');
     let worst = 0;
     let spread = 0;

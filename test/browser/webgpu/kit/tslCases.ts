@@ -9,7 +9,8 @@ import { lambert } from '../../../../src/reference/lighting/lambert';
 import { probeIrradiance } from '../../../../src/reference/lighting/probeIrradiance';
 import { phongLight, specularTerm, type LightSums, type PhongOptions } from '../../../../src/reference/lighting/phongModel';
 import { phongSpecular } from '../../../../src/reference/lighting/phongSpecular';
-import { phongPackedLight, type PackedLight } from '../../../../src/reference/lighting/sceneLights';
+import { phongLightSlot, phongPackedLight, phongSceneLights, PACKED_LIGHT_FLOATS, type PackedLight } from '../../../../src/reference/lighting/sceneLights';
+import { clusterIndex, sliceScaleBias } from '../../../../src/reference/lighting/clusterIndex';
 import { spotAttenuation } from '../../../../src/reference/lighting/spotAttenuation';
 import { dot, type Vec3 } from '../../../../src/reference/vec3';
 
@@ -19,7 +20,11 @@ type V4 = [number, number, number, number];
 export interface TslCase {
   slots: V4[];
   expected: number[];
+  /** Its lights in the light texture's layout (LIGHTS_PER_CASE × 16 floats): the page puts case i's from light i·LIGHTS_PER_CASE on. */
+  data?: number[];
 }
+/** Lights a case with `data` has in the light texture (512 cases: 1536 lights, 6 rows of 256). */
+export const LIGHTS_PER_CASE = 3;
 
 const f = Math.fround;
 const range = (r: Rand, lo: number, hi: number) => f(lo + (hi - lo) * r());
@@ -58,10 +63,10 @@ const phongLightCase = (o: PhongOptions, part: 'diffuse' | 'specular') => (r: Ra
   return { slots: [v4(n), v4(l), v4(e), v4(cl), s(p)], expected: [...phongLight(sums0(), n, l, e, cl, p, o)[part]] };
 };
 
-/** A directional, point or spot light in the packed form, and a point p it lights from 0.2 to 6 away. */
-function packedLight(r: Rand): { L: PackedLight; p: Vec3 } {
+/** A directional, point or spot light in the packed form, and a point p (given, or random) it lights from 0.2 to 6 away. */
+function packedLight(r: Rand, at?: Vec3): { L: PackedLight; p: Vec3 } {
   const kind = Math.floor(r() * 3);
-  const p: Vec3 = [range(r, -2, 2), range(r, -2, 2), range(r, -2, 2)];
+  const p: Vec3 = at ?? [range(r, -2, 2), range(r, -2, 2), range(r, -2, 2)];
   const c = color(r);
   if (kind === 0) return { L: { position: v4(unit(r), -1), colorCutoff: v4(c, 0), spot: [0, 0, 0, 1] }, p };
   const dir = unit(r);
@@ -82,6 +87,66 @@ const packedCase = (o: PhongOptions, part: 'diffuse' | 'specular') => (r: Rand):
   const { L, p } = packedLight(r);
   const { n, e, p: shininess } = nle(r);
   return { slots: [v4(L.position), v4(L.colorCutoff), v4(L.spot), v4(p), v4(n), v4(e), s(shininess)], expected: [...phongPackedLight(sums0(), L, p, n, e, shininess, o)[part]] };
+};
+
+/** LIGHTS_PER_CASE lights around one point, as texels (shadow slot 0), and the point. */
+function lightTexels(r: Rand): { lights: PackedLight[]; texels: number[]; p: Vec3 } {
+  const first = packedLight(r);
+  const lights = [first.L, ...Array.from({ length: LIGHTS_PER_CASE - 1 }, () => packedLight(r, first.p).L)];
+  const texels = lights.flatMap((L) => [...L.position, ...L.colorCutoff, ...L.spot, 0, 0, 0, 0]);
+  if (texels.length !== LIGHTS_PER_CASE * PACKED_LIGHT_FLOATS) throw new Error('lightTexels: layout');
+  return { lights, texels, p: first.p };
+}
+const slotCase = (o: PhongOptions, part: 'diffuse' | 'specular') => (r: Rand): TslCase => {
+  const { texels, p } = lightTexels(r);
+  const i = Math.floor(r() * LIGHTS_PER_CASE);
+  const { n, e, p: shininess } = nle(r);
+  return { slots: [s(i), v4(p), v4(n), v4(e), s(shininess)], expected: [...phongLightSlot(sums0(), texels, i, p, n, e, shininess, o)[part]], data: texels };
+};
+// a surface that passes one of the sums through phongTerms: its ambient, diffuse or specular colour 1, the rest 0
+const sceneCase = (o: PhongOptions, part: 'ambient' | 'diffuse' | 'specular') => (r: Rand): TslCase => {
+  const { lights, texels, p } = lightTexels(r);
+  const count = Math.floor(r() * (LIGHTS_PER_CASE + 1));
+  const { n, e, p: shininess } = nle(r);
+  const base = color(r);
+  const g = Array.from({ length: 9 }, () => range(r, -1, 1));
+  const one = (k: typeof part): Vec3 => (k === part ? [1, 1, 1] : [0, 0, 0]);
+  const terms = phongSceneLights({ emissive: [0, 0, 0], ambient: one('ambient'), diffuse: one('diffuse'), specular: one('specular'), shininess }, { ambient: base, hemisphereGradient: g, lights: lights.slice(0, count) }, p, n, e, o);
+  const slots = [s(count), v4(base), v4(g.slice(0, 3)), v4(g.slice(3, 6)), v4(g.slice(6, 9)), v4(p), v4(n), v4(e), s(shininess)];
+  return { slots, expected: [...(part === 'specular' ? terms.add : terms.scaled)], data: texels };
+};
+
+/** A perspective (OpenGL depth) or orthographic projection, column-major, in float32. */
+function projection(r: Rand, orthographic: boolean): { m: number[]; near: number; far: number } {
+  const near = range(r, 0.05, 1);
+  const far = f(near * range(r, 10, 1000));
+  const aspect = range(r, 0.5, 2);
+  if (orthographic) {
+    const h = range(r, 1, 10);
+    const w = h * aspect;
+    return { m: [1 / w, 0, 0, 0, 0, 1 / h, 0, 0, 0, 0, -2 / (far - near), 0, 0, 0, -(far + near) / (far - near), 1].map(f), near, far };
+  }
+  const t = 1 / Math.tan(range(r, 0.3, 1.5) / 2);
+  return { m: [t / aspect, 0, 0, 0, 0, t, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, (2 * far * near) / (near - far), 0].map(f), near, far };
+}
+/**
+ * A view-space point (a few beside or beyond the frustum, to be clamped) and its cluster, away
+ * from every cell's edge: the twin gives the same cluster for the point moved by 1e-4 of itself
+ * along each axis (there float32 and float64 may round to different cells).
+ */
+const clusterCase = (orthographic: boolean) => (r: Rand): TslCase => {
+  for (;;) {
+    const { m, near, far } = projection(r, orthographic);
+    const grid = [32, 18, 24, orthographic ? 1 : 0] as const;
+    const ssb = sliceScaleBias(near, far, grid[2], orthographic).map(f) as [number, number];
+    const depth = f(near * Math.pow((far * 1.2) / (near * 0.5), r()) * 0.5);
+    const half = orthographic ? 1 / m[0] : depth / m[0];
+    const v: Vec3 = [f((r() * 2 - 1) * 1.3 * half), f((r() * 2 - 1) * 1.3 * half * (m[0] / m[5])), -depth];
+    const want = clusterIndex(v, m, grid, ssb);
+    const moved = [0, 1, 2].flatMap((axis) => [1 + 1e-4, 1 - 1e-4].map((k) => clusterIndex(v.map((c, j) => (j === axis ? c * k : c)) as unknown as Vec3, m, grid, ssb)));
+    if (moved.some((c) => c.some((x, j) => x !== want[j]))) continue;
+    return { slots: [v4(v), v4(m.slice(0, 4)), v4(m.slice(4, 8)), v4(m.slice(8, 12)), v4(m.slice(12, 16)), v4(grid), v4([...ssb, 0, 0])], expected: want };
+  }
 };
 
 const blinn: PhongOptions = { specularModel: 'blinn', twoSided: false };
@@ -146,4 +211,11 @@ export const TSL_CASES: Record<string, (r: Rand) => TslCase> = {
   'slPhongLight:phongTwoSided.specular': phongLightCase(phongTwoSided, 'specular'),
   'slPhongPackedLight:blinn.diffuse': packedCase(blinn, 'diffuse'),
   'slPhongPackedLight:blinn.specular': packedCase(blinn, 'specular'),
+  'slPhongLightSlot:blinn.diffuse': slotCase(blinn, 'diffuse'),
+  'slPhongLightSlot:phong.specular': slotCase(phong, 'specular'),
+  'slPhongSceneLights:blinn.ambient': sceneCase(blinn, 'ambient'),
+  'slPhongSceneLights:blinn.diffuse': sceneCase(blinn, 'diffuse'),
+  'slPhongSceneLights:blinn.specular': sceneCase(blinn, 'specular'),
+  'slClusterIndex:perspective': clusterCase(false),
+  'slClusterIndex:orthographic': clusterCase(true),
 };
