@@ -89,3 +89,14 @@ describe.each(BACKENDS)('PackedLighting light counts (%s backend)', (backend) =>
     expectSame(run.steps[3].picture, await h.call<EncodedPixels>('renderManyWebGL', SCENE), `${backend} 300 lights after the sequence vs WebGL`);
   });
 });
+
+// Gouraud: the clusters looked up per vertex (the vertex stage's own texture nodes), as the WebGL class does.
+describe.each(BACKENDS)('PackedLighting with 300 short-range lights, PhongModelNodeMaterial per vertex (%s backend)', (backend) => {
+  it('draws what WebGLRenderer draws with PhongModelMaterial per vertex', async () => {
+    const scene = { ...SCENE, material: { shading: 'vertex' } };
+    const run = await h.call<Run>('renderManyPacked', { ...scene, backend, culling: 'auto' });
+    expect(run.webgpu).toBe(backend === 'webgpu');
+    expect(run.steps[0].mode).toBe('clustered');
+    expectSame(run.steps[0].picture, await h.call<EncodedPixels>('renderManyWebGL', scene), `${backend} Gouraud clustered vs WebGL`);
+  });
+});
