@@ -15,3 +15,6 @@ export { slPhongLight, type SlLightSums, type SlPhongOptions } from './phongLigh
 export { slPhongPackedLight, slPackedLightIncidence } from './phongPackedLight';
 export { slPhongShapedLight, slShapedLightIncidence } from './phongShapedLight';
 export { slSRGBTransferOETF } from './sRGBTransferOETF';
+export { slPhongLightSlot, slLightSlotIncidence, type SlShadowOf } from './phongLightSlot';
+export { slPhongSceneLights, type SlSceneLights } from './phongSceneLights';
+export { slClusterIndex } from './clusterIndex';

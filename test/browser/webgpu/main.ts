@@ -6,6 +6,7 @@ import * as packedLighting from './scenes/packedLighting';
 import * as phongNode from './scenes/phongNode';
 import * as shadowFog from './scenes/shadowFog';
 import * as tslExample from './scenes/tslExample';
+import * as manyPackedLights from './scenes/manyPackedLights';
 import * as tslLighting from './scenes/tslLighting';
 
-registerScenes({ convertNode, glslUnderWebGPU, packedLighting, phongNode, shadowFog, tslExample, tslLighting });
+registerScenes({ convertNode, glslUnderWebGPU, manyPackedLights, packedLighting, phongNode, shadowFog, tslExample, tslLighting });
