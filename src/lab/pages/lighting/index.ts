@@ -6,6 +6,7 @@ import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
 import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
+import { createRendererSwitch } from '../../core/rendererSwitch';
 import { createOrbitCamera } from '../../core/orbitCamera';
 import { createCameraPlacer, layoutOf, SECOND_VIEWPOINT } from './camera';
 import { applyColorManagement, colorsAsWritten } from './colors';
@@ -36,6 +37,7 @@ function mount(given: PageContext): () => void {
   const mat = createPageState(ctx, 'PhongModelMaterial', PHONG_MODEL_SCHEMA, MATERIAL_PREFIX);
   ctx.report([...mat.problems, ...page.problems]);
   const view = createViewport(ctx.viewport);
+  const gpu = createRendererSwitch(view);
   const split = createSplitView(ctx.viewport);
   const overlay = createOverlay(ctx.viewport);
   const rendered = renderedSignal(RENDERED_SIGNAL);
@@ -61,6 +63,7 @@ function mount(given: PageContext): () => void {
     split.setEnabled(p.compare !== 'off');
     split.setLabels(...sideLabels(p, materials.ours, materials.alt, compensated()));
     overlay.explain(explain(p.compare as string, mat.values.brdf as string, compensated(), lecture));
+    gpu.set(p.renderer as string);
   };
   apply();
 
@@ -74,7 +77,7 @@ function mount(given: PageContext): () => void {
   const stop = view.loop((t) => {
     orbit.update();
     lights.animate(t);
-    drawComparison({ ...parts, compensated: compensated() });
+    drawComparison({ ...parts, renderer: gpu.renderer, compensated: compensated() });
     overlay.countPrograms(view.renderer);
     rendered.raise();
   });
@@ -88,6 +91,7 @@ function mount(given: PageContext): () => void {
     split.dispose();
     overlay.dispose();
     stage.dispose();
+    gpu.dispose();
     view.dispose();
   };
 }

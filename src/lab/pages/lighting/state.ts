@@ -1,4 +1,5 @@
 import type { Schema } from '../../../index';
+import { RENDERER_OPTION } from '../../core/rendererSwitch';
 
 const light = (group: string, on: boolean, color: string, intensity: number, [x, y, z]: [number, number, number]) =>
   ({
@@ -92,4 +93,5 @@ export const LIGHTING_PAGE_SCHEMA = {
     label: 'extra point lights',
     doc: 'Extra coloured point lights circling the probe: watch three’s program count grow while ours stays.',
   },
+  ...RENDERER_OPTION,
 } as const satisfies Schema;

@@ -11,6 +11,7 @@ import { PageMaterials, type PageValues } from './materials';
 import { createProceduralPanel } from './panel';
 import { drawParts } from './drawParts';
 import { createProceduralView } from './view';
+import { createRendererSwitch } from '../../core/rendererSwitch';
 import { bindViewControls } from './viewBindings';
 import { presets } from './presets';
 import { createProbe, HOMES } from './probe';
@@ -43,6 +44,7 @@ function mount(ctx: PageContext): () => void {
   const shown = createProceduralView(ctx, preset);
   const { view, parts, heatmap, legend, note, camera, orbit, zoom } = shown;
   const rendered = renderedSignal(RENDERED_SIGNAL);
+  const gpu = createRendererSwitch(view, { antialias: false });
   // The view moved: the truth is redrawn, and blur in pixels converted again.
   let moved = true;
   const viewChanged = () => {
@@ -80,6 +82,7 @@ function mount(ctx: PageContext): () => void {
     heatmap.opacity = p.overlayOpacity;
     parts.setParts(materials.parts());
     panel?.relevance();
+    gpu.set(p.renderer);
   };
   apply();
   panel = createProceduralPanel(ctx, { page, mat }, apply);
@@ -97,8 +100,10 @@ function mount(ctx: PageContext): () => void {
     // Blur in pixels follows the view: converted again when the camera or the probe moved.
     if (moved && p.blurUnit === 'pixels') materials.apply(mat.values, p, measureFwidth());
     moved = false;
-    const overlay = p.overlay === 'error';
-    drawParts(view.renderer, stage, overlay);
+    // The heat map's passes are WebGL's: under WebGPU the picture is drawn without it, and the view says so.
+    const overlay = p.overlay === 'error' && gpu.drawing === 'WebGL';
+    gpu.lacking('overlay', p.overlay === 'error' ? 'The error overlay has no WebGPU version yet: the picture is drawn without it.' : null);
+    drawParts(gpu.renderer, stage, overlay);
     legend.show(overlay ? materials.parts().map((part, i) => ({ label: part.label, stats: heatmap.stats.get(i) })) : null);
     note.textContent = overlay ? overlayNote(probe.name) : caption(mat.values, p, materials.frequency, view.magnifier.factor);
     rendered.raise();
@@ -107,7 +112,7 @@ function mount(ctx: PageContext): () => void {
   return () => {
     rendered.clear();
     stop();
-    for (const d of [panel, materials, probe, shown]) d?.dispose();
+    for (const d of [panel, materials, probe, gpu, shown]) d?.dispose();
   };
 }
 

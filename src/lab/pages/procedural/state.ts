@@ -1,4 +1,5 @@
 import type { Schema } from '../../../params/schema';
+import { RENDERER_OPTION } from '../../core/rendererSwitch';
 
 /** The Procedural page's own settings (the material's are PATTERN_SCHEMA, under the 'm.' prefix). */
 export const PROCEDURAL_PAGE_SCHEMA = {
@@ -82,6 +83,7 @@ export const PROCEDURAL_PAGE_SCHEMA = {
     doc: 'The view’s pixel magnifier (“Pixels ×n” on its toolbar, which is this setting’s control): the shader runs once per n×n block of screen pixels, shown as blocks. Absent from the URL: the view keeps the tab’s choice.',
   },
   spin: { type: 'boolean', default: false, group: 'View', label: 'spin the probe', doc: 'Slowly turn the probe (shows crawling and flicker).' },
+  ...RENDERER_OPTION,
 } as const satisfies Schema;
 
 /** Options with no panel control of their own (the view's toolbar is the magnifier's). */

@@ -6,6 +6,7 @@ import { createPageState } from '../../core/pageState';
 import { renderedSignal } from '../../core/renderedSignal';
 import { createSplitView } from '../../core/splitView';
 import { createViewport } from '../../core/viewport';
+import { createRendererSwitch } from '../../core/rendererSwitch';
 import { AddedLights } from './addedLights';
 import { stateApplier } from './applyState';
 import { createSceneCamera } from './camera';
@@ -31,6 +32,7 @@ function mount(ctx: PageContext): () => void {
   const state = createPageState(ctx, 'Scene page', SCENE_PAGE_SCHEMA);
   problems.set('url', state.problems);
   const view = createViewport(ctx.viewport);
+  const gpu = createRendererSwitch(view);
   const split = createSplitView(ctx.viewport);
   const overlay = createProgramOverlay(ctx.viewport);
   const unwatch = problems.watchShaders(view.renderer);
@@ -44,7 +46,7 @@ function mount(ctx: PageContext): () => void {
   problems.set('materials', materials.problems);
   const applyScene = stateApplier({ state, scene, fog: scene.fog as Fog, added, materials, split });
   const many = createManyLights({ host: ctx.viewport, scene, materials, state, split });
-  const apply = () => (applyScene(), many.apply());
+  const apply = () => (applyScene(), many.apply(), gpu.set(state.values.renderer as string));
   const panel = createScenePanel(ctx.panel, state, () => (apply(), panel.refresh()));
   apply();
 
@@ -61,7 +63,7 @@ function mount(ctx: PageContext): () => void {
       orbit.update();
       many.frame(t);
       if (state.values.turntable) models?.forEach((m, i) => (m.rotation.y += i % 2 ? -0.004 : 0.004));
-      overlay.show(drawFrame(parts, many.mode(state.values.view as ViewMode)), countLights(scene), ++frames);
+      overlay.show(drawFrame({ ...parts, renderer: gpu.renderer }, many.mode(state.values.view as ViewMode)), countLights(scene), ++frames);
       if (models) rendered.raise();
     } catch (e) {
       problems.add('render', `A frame failed: ${(e as Error).message}`);
@@ -82,6 +84,7 @@ function mount(ctx: PageContext): () => void {
     materials.dispose();
     ground.geometry.dispose();
     (ground.material as { dispose(): void }).dispose();
+    gpu.dispose();
     view.dispose();
   };
 }

@@ -1,4 +1,5 @@
 import { PHONG_MODEL_SCHEMA, type Schema } from '../../../index';
+import { RENDERER_OPTION } from '../../core/rendererSwitch';
 
 /** Most moving lights the "many lights" controls add. */
 export const MAX_MOVING = 1024;
@@ -48,6 +49,7 @@ export const SCENE_PAGE_SCHEMA = {
   'lights.move': { type: 'boolean', default: true, group: 'Many lights', label: 'move them', doc: 'The moving lights follow their paths; off, they stand where their paths start.' },
   // PhongModelMaterial's own option, set on every material of ours (the page declares no second one).
   debugView: { ...PHONG_MODEL_SCHEMA.debugView, group: 'Many lights', label: 'light-count view' },
+  ...RENDERER_OPTION,
 } as const satisfies Schema;
 
 export type AddedKind = 'point' | 'spot' | 'dir';

@@ -14,6 +14,7 @@ import { createProbes } from './probes';
 import { TEXTURES_PAGE_SCHEMA } from './state';
 import { setUvTransform } from './uvTransform';
 import { createTexturesView } from './view';
+import { createRendererSwitch } from '../../core/rendererSwitch';
 // The course's note on this page: a file of its own in a build (no-inline: a data: URL cannot be opened from a link).
 import notes from '../../../../docs/notes/08-image-textures.md?url&no-inline';
 
@@ -53,6 +54,7 @@ function mount(given: PageContext): () => void {
   const shown = createTexturesView(ctx, preset);
   const { view, split, legend, note, camera, orbit, deviceMax } = shown;
   const rendered = renderedSignal(RENDERED_SIGNAL);
+  const gpu = createRendererSwitch(view);
   const scene = createScene();
   const ours = new TextureMaterial();
   const left = new TextureMaterial();
@@ -84,6 +86,7 @@ function mount(given: PageContext): () => void {
     const sampled = ours.sampledTexture ?? current;
     legend.show(showsLevels(p.compare, mat.values.display) && sampled ? mipLevelCount(sampled) - 1 : null);
     panel?.relevance();
+    gpu.set(p.renderer);
   };
 
   panel = createTexturesPanel(ctx, { page, mat }, apply, (texture, name) => {
@@ -100,7 +103,7 @@ function mount(given: PageContext): () => void {
 
   const stop = view.loop(() => {
     orbit.update();
-    const r = view.renderer;
+    const r = gpu.renderer;
     split.render(r, () => probes.drawWith(left, () => r.render(scene, camera)), () => r.render(scene, camera), camera);
     const name = page.values.image === 'your image' && userImage ? userImage.name : String(page.values.image);
     note.textContent = `${name}: ${imageSummary(current)} · device max anisotropy ${deviceMax}`;
@@ -111,7 +114,7 @@ function mount(given: PageContext): () => void {
     rendered.clear();
     stop();
     images.user = null; // kept across remounts; not the cache's to dispose
-    for (const d of [panel, ours, left, probes, images, shown]) d?.dispose();
+    for (const d of [panel, ours, left, probes, images, gpu, shown]) d?.dispose();
   };
 }
 

@@ -1,4 +1,5 @@
 import type { Schema } from '../../../params/schema';
+import { RENDERER_OPTION } from '../../core/rendererSwitch';
 
 /** The Textures page's own settings; the material's options come from TEXTURE_SCHEMA (URL prefix 'm.'). */
 export const TEXTURES_PAGE_SCHEMA = {
@@ -38,4 +39,5 @@ export const TEXTURES_PAGE_SCHEMA = {
     doc: "'baked pattern': which PatternMaterial pattern bakePattern turns into a mip-mapped texture.",
   },
   bakedFrequency: { type: 'number', default: 8, min: 1, max: 64, integer: true, ui: { min: 1, max: 64, step: 1 }, group: 'Scene', label: 'baked periods', doc: "'baked pattern': periods across the texture (checker: even, so it tiles)." },
+  ...RENDERER_OPTION,
 } as const satisfies Schema;
