@@ -70,6 +70,8 @@ export async function createWebGPUView(gl: WebGLRenderer, antialias: boolean, on
     const pixelRatio = gl.getPixelRatio();
     const { width, height } = gl.domElement;
     gpu.setDrawingBufferSize(width / pixelRatio, height / pixelRatio, pixelRatio);
+    // The magnifier's blocks: its fewer pixels shown as squares, as on the viewport's canvas.
+    canvas.style.imageRendering = gl.domElement.style.imageRendering;
   };
   // A frame's draws are synchronous: their notes are read once the frame's task is done with them.
   let collecting = false;
