@@ -24,5 +24,6 @@ export function srgbFog(builder: NodeBuilder, outputNode: V4): V4 | null {
     : densityFogFactor(reference('density', 'float', fog) as unknown as Node<'float'>);
   const color = reference('color', 'color', fog) as unknown as V3;
   const mixed = mix(toSRGB(outputNode.rgb), toSRGB(color), factor as unknown as Node<'float'>) as unknown as V3;
-  return vec4(toWorking(mixed), outputNode.a);
+  // a colour-space node is a vec4 whatever it converts: its rgb, with the output's alpha
+  return vec4((toWorking(mixed) as unknown as V4).rgb, outputNode.a);
 }

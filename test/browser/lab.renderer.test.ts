@@ -33,16 +33,16 @@ const NATIVE_SMOOTH_MAX: Partial<Record<(typeof PAGES)[number], number>> = { sce
  * declares no sampler for such a texture in WGSL (it is "unfilterable") but TextureNodeMaterial
  * samples it with .bias(), and textureSampleBias needs one: the left half's pipeline is invalid.
  */
-const KNOWN_NATIVE_FAILURES: Partial<Record<(typeof PAGES)[number], string>> = {
-  textures: "TextureNodeMaterial samples a nearest/nearest texture without bias (three declares no WGSL sampler for it)",
-};
 /**
- * Logged by three while it builds a fogged Phong node material (the Scene page's fog):
- * src/webgpu/srgbFog.ts returns vec4(colorSpaceToWorking(mixed), a), and a ColorSpaceNode is a
- * vec4 already (five components). The picture is right; the message is the only symptom.
- * Remove once srgbFog takes .rgb of it.
+ * Known to fail, asserted to fail (it.fails: the day it is fixed, this test says so). On native
+ * WebGPU, three r187 declares no WGSL sampler for a texture with NearestFilter both ways and
+ * loads its texels instead; TextureNodeMaterial's biased sample of it is then invalid, and the
+ * Textures page's left half ('no filtering') is not drawn. Sampling it unbiased, three's
+ * texel-load path drew the checks about six times too dense (repeat 6): not understood yet.
  */
-const KNOWN_ERRORS = ["Length of parameters exceeds maximum length of function 'vec4()'"];
+const KNOWN_NATIVE_FAILURES: Partial<Record<(typeof PAGES)[number], string>> = {
+  textures: 'TextureNodeMaterial samples a nearest/nearest texture (no sampler in three’s WGSL)',
+};
 type Picture = { width: number; height: number; data: Uint8Array };
 
 /**
@@ -204,8 +204,7 @@ function suite(endpoint: 'wsEndpoint' | 'wsEndpointWebGPU', backend: 'webgpu-web
 
   for (const id of PAGES) {
     const known = backend === 'webgpu' ? KNOWN_NATIVE_FAILURES[id] : undefined;
-    // A known failure is asserted to fail: the day it is fixed, this test says so.
-    (known ? it.fails : it)(`${id}: the default view is the same picture with WebGPU (${backend}) as with WebGL${known ? ` — fails until ${known}` : ''}`, async () => {
+    (known ? it.fails : it)(`${id}: the default view is the same picture with WebGPU (${backend}) as with WebGL${known ? ` — fails until fixed: ${known}` : ''}`, async () => {
       lab.errors.length = 0;
       const gl = await pictureAt(lab.page, `#/${id}`, 'webgl');
       const gpu = await pictureAt(lab.page, `#/${id}?renderer=WebGPU`, backend);
@@ -220,7 +219,7 @@ function suite(endpoint: 'wsEndpoint' | 'wsEndpointWebGPU', backend: 'webgpu-web
       expect(d.smoothShare).toBeGreaterThan(0.75);
       // Without MSAA (the Procedural page) nothing is resolved differently: every pixel within 8/255.
       if (id === 'procedural') expect(d.max).toBeLessThanOrEqual(8);
-      expect(lab.errors.filter((e) => !KNOWN_ERRORS.some((k) => e.includes(k)))).toEqual([]);
+      expect(lab.errors).toEqual([]);
     }, 600_000);
   }
 }
