@@ -13,7 +13,7 @@ type Variant = keyof typeof LIGHTING_VARIANTS;
 const MATERIALS = (Object.keys(LIGHTING_VARIANTS) as Variant[]).filter((m) => !process.env.BENCH_MATERIALS || m === 'MeshPhongMaterial' || process.env.BENCH_MATERIALS.split(';').includes(m));
 const LIGHT_COUNTS = process.env.BENCH_LIGHTS ? process.env.BENCH_LIGHTS.split(',').map(Number) : [1, 4, 16];
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 5);
-const FRAMES = 6;
+const FRAMES = 12;
 const SIZE = 1024;
 /** ours / MeshPhongMaterial, for the default model and brdf 'three' (issue 16). */
 const target = (lights: number) => (lights <= 1 ? 1.0 : 0.85);
