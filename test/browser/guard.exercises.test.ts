@@ -186,10 +186,11 @@ describe('the Exercises page bounds the loops of what it grades', () => {
     const correct = await openLink(EX.solution);
     expect(correct.status).toBe('pass');
     const m = await openLink(FORMS[0].code);
-    const bound = Math.max(gapBound(), 2 * correct.checkGap);
-    console.log(`guard [exercises, link] ${FORMS[0].name}: verdict in ${m.ms} ms; longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the page's remount); a link to the solution ${correct.checkGap} ms; bound ${bound} ms`);
     expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
+    const again = await openLink(EX.solution);
+    const bound = Math.max(gapBound(), 2 * Math.max(correct.checkGap, again.checkGap));
+    console.log(`guard [exercises, link] ${FORMS[0].name}: verdict in ${m.ms} ms; longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the page's remount); a link to the solution ${correct.checkGap} and ${again.checkGap} ms; bound ${bound} ms`);
     expect(m.checkGap).toBeLessThan(bound);
   });
 
@@ -210,11 +211,13 @@ describe('the Exercises page bounds the loops of what it grades', () => {
     const correct = await loadWithDraft(EX.solution);
     expect(correct.status).toBe('pass');
     const m = await loadWithDraft(FORMS[1].code);
-    const bound = Math.max(gapBound(), 2 * correct.checkGap);
-    console.log(`guard [exercises, draft] ${FORMS[1].name}: longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the lab's start and the page's mount); a correct draft's load ${correct.checkGap} ms; bound ${bound} ms`);
     expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
     expect((await page.locator('.ex-editor-fragment .cm-line').allTextContents()).join('\n')).toBe(FORMS[1].code.fragment);
+    // and the same load once more after it: the machine's state on either side of the case
+    const again = await loadWithDraft(EX.solution);
+    const bound = Math.max(gapBound(), 2 * Math.max(correct.checkGap, again.checkGap));
+    console.log(`guard [exercises, draft] ${FORMS[1].name}: longest gap from the check on ${m.checkGap} ms (${m.gap} ms with the lab's start and the page's mount); a correct draft's load ${correct.checkGap} and ${again.checkGap} ms; bound ${bound} ms`);
     expect(m.checkGap).toBeLessThan(bound);
   });
 
@@ -282,13 +285,16 @@ describe('a draft that was being checked when the page died is not run again on 
     const run = page.getByRole('button', { name: 'Run the check' });
     await expect(run.isVisible()).resolves.toBe(true);
     const m = await runHeld(page);
-    const bound = Math.max(gapBound(), 2 * correct.gap);
-    console.log(`guard [exercises, held] ${FORMS[0].name}: longest gap after Run ${m.gap} ms; a correct held draft's Run ${correct.gap} ms; bound ${bound} ms`);
     expect(m.status).toBe('error');
     expect(await summary(page)).toMatch(/loop guard stopped them/);
-    expect(m.gap).toBeLessThan(bound);
     expect(await run.isVisible()).toBe(false);
     // the verdict cleared the mark: a reload checks the draft again (and the guard stops it again)
     expect(await page.evaluate((k) => Object.keys(localStorage).filter((x) => x.startsWith(k)), `${IN_FLIGHT_PREFIX}:checking:`)).toEqual([]);
+    // and the correct held draft's Run once more after it: the machine's state on either side of the case
+    await loadHeld(page, EX.solution);
+    const again = await runHeld(page);
+    const bound = Math.max(gapBound(), 2 * Math.max(correct.gap, again.gap));
+    console.log(`guard [exercises, held] ${FORMS[0].name}: longest gap after Run ${m.gap} ms; a correct held draft's Run ${correct.gap} and ${again.gap} ms; bound ${bound} ms`);
+    expect(m.gap).toBeLessThan(bound);
   });
 });

@@ -69,42 +69,13 @@ export function watchContext(renderer: WebGLRenderer): ContextWatch {
   };
 }
 
-/** How long a released context waits for its GPU work before it is lost regardless. */
-const RELEASE_WAIT_MS = 5000;
-/** The contexts given back whose loss is still to come. */
-const releasing = new Set<Promise<void>>();
-
 /**
- * Gives a renderer's context back to the browser, after what was made with it is disposed:
+ * Gives a renderer's context back to the browser now, after what was made with it is disposed:
  * a long session of page changes would otherwise pile contexts up until the browser drops the
- * oldest ("Too many active WebGL contexts"). The loss waits for the GPU to finish what it was
- * given (a fence, polled between tasks): loseContext() waits for that in the task, which on a
- * CPU rasteriser was the Scene page's last frames, seconds at the next page's mount. The next
- * page starts its own GPU work after it (whenContextsReleased), so the loss waits for nothing.
+ * oldest ("Too many active WebGL contexts").
  */
 export function releaseRenderer(renderer: WebGLRenderer, watch?: ContextWatch): void {
   watch?.dispose();
   renderer.dispose();
-  const gl = renderer.getContext() as WebGL2RenderingContext;
-  if (gl.isContextLost()) return;
-  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-  gl.flush();
-  const until = performance.now() + RELEASE_WAIT_MS;
-  const released = new Promise<void>((resolve) => {
-    const poll = () => {
-      if (!gl.isContextLost() && fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && performance.now() < until) {
-        setTimeout(poll, 16);
-        return;
-      }
-      if (fence && !gl.isContextLost()) gl.deleteSync(fence);
-      if (!gl.isContextLost()) renderer.forceContextLoss();
-      resolve();
-    };
-    setTimeout(poll, 16);
-  });
-  releasing.add(released);
-  void released.then(() => releasing.delete(released));
+  if (!renderer.getContext().isContextLost()) renderer.forceContextLoss();
 }
-
-/** Resolves once every context given back so far is lost (at once when there is none). */
-export const whenContextsReleased = (): Promise<void> => Promise.all([...releasing]).then(() => undefined);

@@ -1,6 +1,5 @@
 import { el } from './dom';
 import type { LabPage, PageEntry } from './page';
-import { whenContextsReleased } from './glContext';
 import { prepareSpare } from './spareView';
 
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
@@ -16,13 +15,11 @@ export function loadPage(viewport: HTMLElement, entry: PageEntry, loaded: (page:
   viewport.append(line);
   let cancelled = false;
   // The page's WebGL context in a task of its own while the code loads, and the mount in the
-  // next one: three long sync steps, never two in one task. Both after the last page's context
-  // is lost (glContext.ts: its loss then waits on no GPU work of this page's).
+  // next one: three long sync steps, never two in one task.
   const view = entry.view;
-  const released = whenContextsReleased();
-  const spare = released.then(nextTask).then(() => cancelled || !view || prepareSpare(viewport, view.antialias, Math.min(window.devicePixelRatio, 2)));
+  const spare = view ? nextTask().then(() => cancelled || prepareSpare(viewport, view.antialias, Math.min(window.devicePixelRatio, 2))) : null;
   Promise.all([entry.load(), spare])
-    .then(async ([page]) => (view && (await nextTask()), page))
+    .then(async ([page]) => (spare && (await nextTask()), page))
     .then(
     (page) => {
       line.remove();

@@ -20,24 +20,38 @@ export function encodeOutput(parameters: { fragmentShader: string; outputColorSp
   parameters.fragmentShader = parameters.fragmentShader.replace(THREE_OUTPUT, OUR_OUTPUT);
 }
 
+/** Each user hook's composite (the same function each time it is read), and each composite's user hook. */
+const composites = new WeakMap<CompileHook, CompileHook>();
+const usersOf = new WeakMap<CompileHook, CompileHook>();
+
+/** The user's hook followed by encodeOutput, made once per hook; it reads as the user's own source (the program key's). */
+function compositeOf(user: CompileHook): CompileHook {
+  let hook = composites.get(user);
+  if (!hook) {
+    hook = function (this: Material, parameters, renderer) {
+      user.call(this, parameters, renderer);
+      encodeOutput(parameters);
+    };
+    hook.toString = () => user.toString();
+    composites.set(user, hook);
+    usersOf.set(hook, user);
+  }
+  return hook;
+}
+
 /**
  * Makes `onBeforeCompile` on the class's instances the user's hook followed by encodeOutput,
  * and the program key the user's hook's source, as three's default customProgramCacheKey.
+ * A composite read and set back (a hook saved and restored) is its user's hook again.
  */
 export function encodeOutputOnCompile(prototype: object): void {
   Object.defineProperty(prototype, 'onBeforeCompile', {
     configurable: true,
     get(this: object): CompileHook {
-      const user = userHooks.get(this) ?? noHook;
-      const hook: CompileHook = (parameters, renderer) => {
-        user.call(this, parameters, renderer);
-        encodeOutput(parameters);
-      };
-      hook.toString = () => user.toString();
-      return hook;
+      return compositeOf(userHooks.get(this) ?? noHook);
     },
     set(this: object, hook: CompileHook) {
-      userHooks.set(this, hook);
+      userHooks.set(this, usersOf.get(hook) ?? hook);
     },
   });
 }

@@ -28,7 +28,6 @@ export function attachShaderOverride(material: Material & { vertexShader: string
   const key = (stage: Stage) => edits[stage]?.text ?? '';
 
   material.onBeforeCompile = (shader, renderer) => {
-    own.onBeforeCompile.call(material, shader, renderer);
     // Both stages guarded, edited or not: the check reads a flag the vertex stage hands on.
     for (const stage of ['vertex', 'fragment'] as const) {
       const edit = edits[stage];
@@ -37,6 +36,8 @@ export function attachShaderOverride(material: Material & { vertexShader: string
       shader[field] = guardedText(edit && own === edit.from ? edit.text : own, stage);
     }
     shader.uniforms.slGuardCheck = GUARD_CHECK;
+    // then the material's own hook, on the text as edited (a lit material writes its sRGB output there)
+    own.onBeforeCompile.call(material, shader, renderer);
   };
   material.customProgramCacheKey = () => `${own.customProgramCacheKey.call(material)}|sl-editor|${key('vertex')}|${key('fragment')}`;
 
