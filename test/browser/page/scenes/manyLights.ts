@@ -7,7 +7,6 @@ import {
   MeshPhongMaterial,
   NoBlending,
   PerspectiveCamera,
-  PlaneGeometry,
   PointLight,
   Scene,
   SphereGeometry,
@@ -21,6 +20,7 @@ import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial
 import { lightPackCount } from '../../../../src/materials/lighting/packPool';
 import { renderer, toBase64, type EncodedPixels } from '../../../../tools/page/gl';
 import { mulberry32 } from '../../../shared/random';
+import { floorAndBall } from '../../../../tools/page/floorAndBall';
 
 /** A scene of many small lights over a floor, drawn by our material and by three's. */
 export interface ManyLightsArgs {
@@ -59,24 +59,14 @@ function makeLights(a: ManyLightsArgs): Light[] {
 }
 
 function stage(a: ManyLightsArgs, material: Material, lights: Light[]) {
-  const scene = new Scene();
-  scene.background = new Color(0x000000);
-  const floor = new Mesh(new PlaneGeometry(14, 14, 48, 48), material);
-  floor.rotation.x = -Math.PI / 2;
-  const ball = new Mesh(new SphereGeometry(1.2, 48, 24), material);
-  ball.position.set(0, 1.2, 0);
-  scene.add(floor, ball, new AmbientLight(0xffffff, 0.02), ...lights);
-  const camera = new PerspectiveCamera(50, 1, 0.1, 40);
-  camera.position.set(0, 6, 8);
-  camera.lookAt(0, 0, 0);
-  camera.updateMatrixWorld();
+  const { scene, camera, geometries } = floorAndBall(material, lights);
   if (a.nearLight) {
     const near = new PointLight(0xffffff, 2, 3, 2);
     near.position.set(0, 5.4, 7.2); // 0.09 in front of the near plane
     lights.push(near);
     scene.add(near);
   }
-  return { scene, camera, geometries: [floor.geometry, ball.geometry] };
+  return { scene, camera, geometries };
 }
 
 // linear float pixels → sRGB bytes, top row first (both pictures go through this one function)

@@ -1,7 +1,7 @@
 // Many short-range lights over a floor and a ball (issue 19 §3 with issue 16's clustered culling):
 // drawn by WebGLRenderer with PhongModelMaterial, and by WebGPURenderer under PackedLighting with
 // PhongModelNodeMaterial, culled or not; and a light-count sequence that counts node-material builds.
-import { AmbientLight, Color, Mesh, PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, SpotLight, type Light, type Material } from 'three';
+import { Color, PointLight, Scene, SpotLight, type Light, type Material } from 'three';
 import { WebGPURenderer } from 'three/webgpu';
 import { PhongModelMaterial } from '../../../../src/materials/PhongModelMaterial';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
@@ -11,8 +11,9 @@ import type { LightCulling } from '../../../../src/webgpu/PackedClusters';
 import { renderer, renderPixels, type EncodedPixels } from '../../../../tools/page/gl';
 import { countBuilds, totalBuilds } from '../../../../tools/page/webgpuLightSequence';
 import { mulberry32 } from '../../../shared/random';
-import type { Backend } from '../gpu';
+import { freshLitRenderer, type Backend } from '../gpu';
 import { renderCanvas } from '../readCanvas';
+import { floorAndBall } from '../../../../tools/page/floorAndBall';
 
 export interface ManyArgs {
   lights: number;
@@ -43,18 +44,8 @@ function makeLights(a: ManyArgs): Light[] {
 }
 
 function stage(material: Material, lights: Light[]) {
-  const scene = new Scene();
-  scene.background = new Color(0x000000);
-  const floor = new Mesh(new PlaneGeometry(14, 14, 48, 48), material);
-  floor.rotation.x = -Math.PI / 2;
-  const ball = new Mesh(new SphereGeometry(1.2, 48, 24), material);
-  ball.position.set(0, 1.2, 0);
-  scene.add(floor, ball, new AmbientLight(0xffffff, 0.02), ...lights);
-  const camera = new PerspectiveCamera(50, 1, 0.1, 40);
-  camera.position.set(0, 6, 8);
-  camera.lookAt(0, 0, 0);
-  camera.updateMatrixWorld();
-  const dispose = () => [floor.geometry, ball.geometry, material].forEach((d) => d.dispose());
+  const { scene, camera, geometries } = floorAndBall(material, lights);
+  const dispose = () => [...geometries, material].forEach((d) => d.dispose());
   return { scene, camera, dispose };
 }
 
@@ -69,18 +60,7 @@ export function renderManyWebGL(a: ManyArgs): EncodedPixels {
   return pixels;
 }
 
-async function packedRenderer(backend: Backend, size: number, culling: LightCulling): Promise<WebGPURenderer> {
-  const r = new WebGPURenderer({ forceWebGL: backend === 'webgl', antialias: false, alpha: false });
-  r.lighting = new PackedLighting({ lightCulling: culling });
-  await r.init();
-  const native = (r.backend as unknown as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-  if (native !== (backend === 'webgpu')) throw new Error(`asked for the ${backend} backend, three gave ${native ? 'WebGPU' : 'WebGL2'}`);
-  r.setPixelRatio(1);
-  r.setSize(size, size, false);
-  r.setClearColor(0x000000, 1);
-  document.body.appendChild(r.domElement);
-  return r;
-}
+const packedRenderer = (backend: Backend, size: number, culling: LightCulling) => freshLitRenderer(backend, size, new PackedLighting({ lightCulling: culling }));
 
 const modeOf = (r: WebGPURenderer, scene: Scene) => (r.lighting.getNode(scene) as unknown as PackedLightsNode).cullingMode;
 

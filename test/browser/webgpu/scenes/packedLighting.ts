@@ -2,29 +2,18 @@
 // sequence of light changes costs (ours, three's lit, three's unlit material in one scene), and
 // the pixels of each step.
 import { DirectionalLight, Mesh, PointLight, SpotLight, SphereGeometry } from 'three';
-import { Lighting, WebGPURenderer } from 'three/webgpu';
+import { Lighting } from 'three/webgpu';
 import { PackedLighting } from '../../../../src/webgpu/PackedLighting';
 import { PhongModelNodeMaterial } from '../../../../src/webgpu/PhongModelNodeMaterial';
 import type { LightingSceneSpec } from '../../../../tools/page/lightingScene';
 import type { EncodedPixels } from '../../../../tools/page/gl';
-import type { Backend } from '../gpu';
+import { freshLitRenderer, type Backend } from '../gpu';
 import { countBuilds, lightSequenceScene, lightSequenceSteps, totalBuilds } from '../../../../tools/page/webgpuLightSequence';
 import { renderCanvas } from '../readCanvas';
 
 const nextFrame = () => new Promise<void>((resolve) => requestAnimationFrame(() => resolve()));
 
-async function freshRenderer(backend: Backend, size: number, lighting: 'packed' | 'three'): Promise<WebGPURenderer> {
-  const r = new WebGPURenderer({ forceWebGL: backend === 'webgl', antialias: false, alpha: false });
-  r.lighting = lighting === 'packed' ? new PackedLighting() : new Lighting();
-  await r.init();
-  const native = (r.backend as unknown as { isWebGPUBackend?: boolean }).isWebGPUBackend === true;
-  if (native !== (backend === 'webgpu')) throw new Error(`asked for the ${backend} backend, three gave ${native ? 'WebGPU' : 'WebGL2'}`);
-  r.setPixelRatio(1);
-  r.setSize(size, size, false);
-  r.setClearColor(0x000000, 1);
-  document.body.appendChild(r.domElement);
-  return r;
-}
+const freshRenderer = (backend: Backend, size: number, lighting: 'packed' | 'three') => freshLitRenderer(backend, size, lighting === 'packed' ? new PackedLighting() : new Lighting());
 
 /**
  * Runs the light sequence on a scene of four spheres (PhongModelNodeMaterial, MeshPhongNodeMaterial,
