@@ -112,9 +112,7 @@ describe('leaving a page', () => {
       }
     await go(page, '#/branches');
     expect(await renders(page, 'branches')).toBe(true);
-    // a left page's context is lost once its GPU work is done (glContext.ts releaseRenderer): within seconds
     type Made = { attached: boolean; lost: boolean }[];
-    await page.waitForFunction(() => (window as unknown as { __contexts: () => Made }).__contexts().every((c) => c.attached || c.lost), null, { timeout: 15_000 }).catch(() => undefined);
     const contexts = await page.evaluate(() => (window as unknown as { __contexts: () => Made }).__contexts());
     expect(contexts.length).toBeGreaterThan(2 * VIEW_PAGES.length);
     // Exactly one alive: the page on screen's; every detached one was given back.
